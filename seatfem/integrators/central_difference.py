@@ -1,0 +1,238 @@
+"""Explicit central-difference integration with a lumped mass and a variable stable step.
+
+With ``a^n = M⁻¹ (f_ext^n − f_int^n)`` the scheme is
+
+    v^(n+½) = v^(n−½) + ½ (Δt_n + Δt_(n+1)) a^n
+    q^(n+1) = q^n + Δt_(n+1) v^(n+½)
+
+It is written here in its equivalent "kick–drift–kick" form, which keeps the full-step velocity
+``v^n`` for the outputs, the energy balance and the next analysis step:
+
+    v^(n+½) = v^n + ½ Δt_(n+1) a^n,   q^(n+1) = q^n + Δt_(n+1) v^(n+½),
+    a^(n+1) = M⁻¹ (f_ext^(n+1) − f_int(q^(n+1), v^(n+½))),   v^(n+1) = v^(n+½) + ½ Δt_(n+1) a^(n+1)
+
+(two half kicks of different steps add up to the ½(Δt_n + Δt_(n+1)) of the first form).
+The scheme is stable for ``Δt ≤ 2/ω_max``. The step is ``safety_factor`` times the system's
+stable-step estimate, re-estimated every ``reestimate_every`` increments, because the foam's
+wave speed changes as it deforms. Prescribed dofs take their prescribed values exactly each
+increment; their reactions ``r = M a + f_int − f_ext`` enter the energy balance.
+
+The run stops with :class:`~seatfem.errors.NumericalFailure` (time, increment, dof/node) when
+the numbers turn NaN, when the energy balance drifts beyond ``max_energy_drift``, or when the
+system reports an inverted element.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+
+from seatfem.errors import InputError, NumericalFailure, check_range
+from seatfem.integrators.energy import EnergyBalance
+from seatfem.integrators.mass_scaling import MassScaling
+from seatfem.integrators.solution import (OutputHook, ProgressHook, SolutionState,
+                                          free_inverse_mass)
+from seatfem.integrators.system import MechanicalSystem
+
+
+def locate_failure(system: MechanicalSystem, values: np.ndarray) -> tuple[str, int | None]:
+    """Name the first non-finite entry of ``values`` ``(n_dof,)``: a text and its node (if the
+    system maps dofs to nodes with an optional ``dof_node(dof) -> int | None``)."""
+    bad = np.flatnonzero(~np.isfinite(values))
+    dof = int(bad[0]) if bad.size else int(np.argmax(np.abs(values)))
+    dof_node = getattr(system, "dof_node", None)
+    return f"degree of freedom {dof}", (dof_node(dof) if dof_node is not None else None)
+
+
+@dataclass
+class CentralDifference:
+    """Explicit central-difference integrator.
+
+    Parameters
+    ----------
+    safety_factor : float
+        Fraction of the estimated stable step that is taken, in (0, 1].
+    time_step : float or None
+        A fixed step in s instead of the estimate. A fixed step above the stable limit is
+        refused unless ``force`` is set (then it warns with both numbers).
+    force : bool
+        Run a fixed step even above the stable limit (to show the instability).
+    reestimate_every : int
+        Increments between two estimates of the stable step (and between two energy checks).
+    mass_scaling : MassScaling or None
+        Scale element masses up to a target stable step (needs a :class:`MassScalableSystem`).
+    max_energy_drift : float
+        Stop when the energy-balance drift exceeds this fraction of the largest energy.
+    max_time_step : float
+        Upper bound on the step in s (e.g. to resolve a load), ``inf`` by default.
+    progress_every : int
+        Increments between two calls of the progress hook.
+    """
+
+    safety_factor: float = 0.9
+    time_step: float | None = None
+    force: bool = False
+    reestimate_every: int = 100
+    mass_scaling: MassScaling | None = None
+    max_energy_drift: float = 0.5
+    max_time_step: float = math.inf
+    progress_every: int = 200
+
+    def __post_init__(self):
+        check_range("safety_factor", self.safety_factor, 0.0, 1.0, low_open=True)
+        if self.time_step is not None:
+            check_range("time_step", self.time_step, 0.0, low_open=True)
+        if self.time_step is not None and self.mass_scaling is not None:
+            raise InputError("time_step and mass_scaling are not allowed together: "
+                             "mass scaling sets the step")
+        check_range("reestimate_every", self.reestimate_every, 1)
+        check_range("max_energy_drift", self.max_energy_drift, 0.0, low_open=True)
+        check_range("max_time_step", self.max_time_step, 0.0, low_open=True)
+        check_range("progress_every", self.progress_every, 1)
+
+    # -- the stable step --------------------------------------------------------------------
+    def _mass_and_step(self, system, q, state, first: bool) -> tuple[np.ndarray | None, float, float]:
+        """(scaled mass or None, stable step before the safety factor, added mass)."""
+        stable = float(system.stable_time_step(q, state))
+        scaling = self.mass_scaling
+        if scaling is None or (not first and not scaling.variable):
+            return None, stable, 0.0
+        if first:
+            steps = scaling.check_target(system, q, state)
+        else:
+            steps = np.asarray(system.element_time_steps(q, state), dtype=float)
+        mass, added, scaled_step = scaling.apply(system, steps)
+        return mass, scaled_step, added
+
+    def _step_size(self, stable: float, first: bool) -> float:
+        if self.time_step is None:
+            return min(self.safety_factor * stable, self.max_time_step)
+        if self.time_step > stable:
+            message = (f"time_step = {self.time_step:.6g} s exceeds the stable limit "
+                       f"{stable:.6g} s (2/omega_max estimate)")
+            if first and not self.force:
+                raise InputError(message + "; pass force=True to run it anyway")
+            warnings.warn(message, RuntimeWarning, stacklevel=3)
+        return self.time_step
+
+    # -- the run ----------------------------------------------------------------------------
+    def advance(self, system: MechanicalSystem, start: SolutionState, end_time: float,
+                on_output: OutputHook | None = None, output_interval: float | None = None,
+                on_progress: ProgressHook | None = None) -> SolutionState:
+        """Integrate from ``start`` to ``end_time`` (s) and return the final state.
+
+        ``on_output`` is called with a :class:`SolutionState` at the first increment at or after
+        each multiple of ``output_interval`` past the start (and at the end).
+        """
+        t, t_end = start.time, float(end_time)
+        if not t_end > t:
+            raise InputError(f"end_time = {end_time!r} is not allowed: must be > start time {t}")
+        q, v, a = start.q.copy(), start.qdot.copy(), start.qddot.copy()
+        state, n = start.system_state, start.increment
+        base_mass = np.asarray(system.mass(), dtype=float)
+        scaled, stable, added = self._mass_and_step(system, q, state, first=True)
+        mass = base_mass if scaled is None else scaled
+        bc = system.prescribed(t)
+        inv_m = free_inverse_mass(mass, bc.dofs)
+        dt = self._step_size(stable, first=True)
+
+        # energies: re-base the kinetic energy on the (possibly scaled) mass of this step
+        work = np.empty_like(v)
+        np.multiply(mass, v, out=work)
+        kinetic = 0.5 * float(work @ v)
+        e0 = start.energy
+        w_int, w_ext, w_reac = e0.internal_work, e0.external_work, e0.reaction_work
+        e_init = e0.initial_kinetic + (kinetic - e0.kinetic)
+        peak = max(e0.peak, kinetic)
+
+        f_int, _ = system.internal_force(q, v, 0.0, state)
+        f_ext = system.external_force(q, t)
+        reaction = mass[bc.dofs] * bc.a + f_int[bc.dofs] - f_ext[bc.dofs]
+        dq = np.empty_like(q)
+        interval = math.inf if output_interval is None else check_range(
+            "output_interval", output_interval, 0.0, low_open=True)
+        next_output = t + interval
+        since_estimate = 0
+        h = start.time_step
+
+        def snapshot() -> SolutionState:
+            energy = EnergyBalance(kinetic, w_int, w_ext, w_reac, e_init,
+                                   max(peak, kinetic, abs(w_int), abs(w_ext), abs(w_reac)))
+            return SolutionState(t, q.copy(), v.copy(), a.copy(), state, n, h, energy, added)
+
+        while t < t_end:
+            h = min(dt, t_end - t)
+            if t_end - t - h < 1e-9 * h:
+                h = t_end - t
+            # kick and drift
+            v += (0.5 * h) * a
+            np.multiply(v, h, out=dq)
+            q += dq
+            t_new = t + h
+            bc = system.prescribed(t_new)
+            dq[bc.dofs] = bc.u - (q[bc.dofs] - dq[bc.dofs])
+            q[bc.dofs] = bc.u
+            v[bc.dofs] = dq[bc.dofs] / h
+            # forces at the new configuration (history advanced over h)
+            try:
+                f_int_new, state_new = system.internal_force(q, v, h, state)
+            except NumericalFailure as failure:
+                raise NumericalFailure(failure.reason, time=t_new, step=n + 1,
+                                       element=failure.element, node=failure.node) from failure
+            f_ext_new = system.external_force(q, t_new)
+            # kick
+            np.subtract(f_ext_new, f_int_new, out=a)
+            a *= inv_m
+            a[bc.dofs] = bc.a
+            v += (0.5 * h) * a
+            v[bc.dofs] = bc.v
+            # energy balance (trapezoidal works)
+            reaction_new = mass[bc.dofs] * bc.a + f_int_new[bc.dofs] - f_ext_new[bc.dofs]
+            w_int += 0.5 * float(dq @ (f_int + f_int_new))
+            w_ext += 0.5 * float(dq @ (f_ext + f_ext_new))
+            w_reac += 0.5 * float(dq[bc.dofs] @ (reaction + reaction_new))
+            np.multiply(mass, v, out=work)
+            kinetic = 0.5 * float(work @ v)
+            f_int, f_ext, reaction, state = f_int_new, f_ext_new, reaction_new, state_new
+            t, n = t_new, n + 1
+            since_estimate += 1
+            if not math.isfinite(kinetic + w_int):
+                where, node = locate_failure(system, a)
+                raise NumericalFailure(f"non-finite acceleration at {where}", time=t, step=n,
+                                       node=node)
+            if since_estimate >= self.reestimate_every:
+                since_estimate = 0
+                now = snapshot()
+                peak = now.energy.peak
+                self._check_energy(system, now, a)
+                scaled, stable, added_now = self._mass_and_step(system, q, state, first=False)
+                if scaled is not None:
+                    kinetic_old = kinetic
+                    mass, added = scaled, added_now
+                    inv_m = free_inverse_mass(mass, bc.dofs)
+                    np.multiply(mass, v, out=work)
+                    kinetic = 0.5 * float(work @ v)
+                    e_init += kinetic - kinetic_old
+                dt = self._step_size(stable, first=False)
+            if on_progress is not None and n % self.progress_every == 0:
+                on_progress(t, h)
+            if t >= next_output - 1e-9 * h or t >= t_end:
+                while next_output <= t + 1e-9 * h:
+                    next_output += interval
+                if on_output is not None:
+                    on_output(snapshot())
+        self._check_energy(system, snapshot(), a)
+        return snapshot()
+
+    def _check_energy(self, system, snapshot: SolutionState, a: np.ndarray) -> None:
+        energy = snapshot.energy
+        if energy.drift > self.max_energy_drift and energy.scale > 0.0:
+            _, node = locate_failure(system, a)
+            raise NumericalFailure(
+                f"energy balance drift {energy.drift:.3g} exceeds {self.max_energy_drift:.3g} "
+                f"(kinetic {energy.kinetic:.4g} J, residual {energy.residual:.4g} J): "
+                "the integration is unstable", time=snapshot.time, step=snapshot.increment,
+                node=node)
