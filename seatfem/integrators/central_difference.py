@@ -19,7 +19,8 @@ increment; their reactions ``r = M a + f_int − f_ext`` enter the energy balanc
 
 The run stops with :class:`~seatfem.errors.NumericalFailure` (time, increment, dof/node) when
 the numbers turn NaN, when the energy balance drifts beyond ``max_energy_drift``, or when the
-system reports an inverted element.
+system reports an inverted element. A system with ``describe_dof(dof) -> str`` has the
+offending dof named in its own words (node and component).
 """
 
 from __future__ import annotations
@@ -38,13 +39,13 @@ from seatfem.integrators.solution import (OutputHook, ProgressHook, SolutionStat
 from seatfem.integrators.system import MechanicalSystem
 
 
-def locate_failure(system: MechanicalSystem, values: np.ndarray) -> tuple[str, int | None]:
-    """Name the first non-finite entry of ``values`` ``(n_dof,)``: a text and its node (if the
-    system maps dofs to nodes with an optional ``dof_node(dof) -> int | None``)."""
+def locate_failure(system: MechanicalSystem, values: np.ndarray) -> str:
+    """Name the first non-finite entry of ``values`` ``(n_dof,)`` (or the largest one), in the
+    system's words when it has the optional ``describe_dof(dof) -> str``."""
     bad = np.flatnonzero(~np.isfinite(values))
     dof = int(bad[0]) if bad.size else int(np.argmax(np.abs(values)))
-    dof_node = getattr(system, "dof_node", None)
-    return f"degree of freedom {dof}", (dof_node(dof) if dof_node is not None else None)
+    describe = getattr(system, "describe_dof", None)
+    return describe(dof) if describe is not None else f"degree of freedom {dof}"
 
 
 @dataclass
@@ -200,9 +201,8 @@ class CentralDifference:
             t, n = t_new, n + 1
             since_estimate += 1
             if not math.isfinite(kinetic + w_int):
-                where, node = locate_failure(system, a)
-                raise NumericalFailure(f"non-finite acceleration at {where}", time=t, step=n,
-                                       node=node)
+                raise NumericalFailure(f"non-finite acceleration at {locate_failure(system, a)}",
+                                       time=t, step=n)
             if since_estimate >= self.reestimate_every:
                 since_estimate = 0
                 now = snapshot()
@@ -230,9 +230,8 @@ class CentralDifference:
     def _check_energy(self, system, snapshot: SolutionState, a: np.ndarray) -> None:
         energy = snapshot.energy
         if energy.drift > self.max_energy_drift and energy.scale > 0.0:
-            _, node = locate_failure(system, a)
             raise NumericalFailure(
                 f"energy balance drift {energy.drift:.3g} exceeds {self.max_energy_drift:.3g} "
-                f"(kinetic {energy.kinetic:.4g} J, residual {energy.residual:.4g} J): "
-                "the integration is unstable", time=snapshot.time, step=snapshot.increment,
-                node=node)
+                f"(kinetic {energy.kinetic:.4g} J, residual {energy.residual:.4g} J, largest "
+                f"acceleration at {locate_failure(system, a)}): the integration is unstable",
+                time=snapshot.time, step=snapshot.increment)
