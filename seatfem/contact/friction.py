@@ -1,0 +1,91 @@
+"""Coulomb friction with a regularised stick: the return mapping and the pair forces.
+
+Each pair in contact carries a *stick point*: the material point ``ξ₀`` of the master segment
+where the slave node would be if it had not slipped. The elastic tangential gap and the trial
+friction force are
+
+    g_T = (ξ − ξ₀) L,        F_T^trial = −k_T g_T,
+
+with the tangential penalty ``k_T`` in N/m. Coulomb's law ``|F_T| ≤ μ F_N`` is enforced by a
+return mapping (backward Euler, exact for this 1D law):
+
+* stick, ``|F_T^trial| ≤ μ F_N``: ``F_T = F_T^trial``, ξ₀ stays;
+* slip: ``F_T = μ F_N sign(F_T^trial)``, the stick point moves to ``ξ₀ = ξ + F_T/(k_T L)`` and
+  the slip increment ``Δγ = (|F_T^trial| − μF_N)/k_T`` dissipates ``|F_T| Δγ``.
+
+The force on the pair's nodes ``q = (x_s, x_1, x_2)`` derives from the penalty potentials
+``½k_N g²`` and ``½k_T g_T²``:
+
+    f = F_N ∇g + F_T T,    T = L ∇ξ + c ∇L,    c = ξ − ξ₀ = −F_T/(k_T L),
+
+so that it conserves linear and angular momentum exactly. Its derivative (the consistent
+tangent, with ``∇F_N = −k_N ∇g``; in stick ``∇F_T = −k_T T`` and ``∇c = ∇ξ``, in slip
+``∇F_T = μ sign ∇F_N`` and ``∇c = −∇F_T/(k_T L) + F_T ∇L/(k_T L²)``) is
+
+    K = ∇g ⊗ ∇F_N + F_N ∇²g + T ⊗ ∇F_T + F_T (∇ξ ⊗ ∇L + L ∇²ξ + ∇L ⊗ ∇c + c ∇²L).
+
+It is symmetric in stick and unsymmetric in slip, as Coulomb friction is.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from seatfem.contact.kinematics import PairKinematics
+
+
+@dataclass(frozen=True)
+class FrictionResult:
+    """Outcome of the return mapping for p pairs, all ``(p,)``."""
+
+    tangential_force: np.ndarray   # F_T, N, along the segment's unit tangent (on the slave)
+    slipping: np.ndarray           # bool
+    slip_increment: np.ndarray     # Δγ, m (0 in stick)
+    stick_xi: np.ndarray           # updated ξ₀
+
+
+def return_mapping(normal_force: np.ndarray, xi: np.ndarray, stick_xi: np.ndarray,
+                   length: np.ndarray, k_tangent: np.ndarray, friction: float) -> FrictionResult:
+    """Coulomb return mapping of the trial force ``−k_T (ξ − ξ₀) L`` (all arrays ``(p,)``).
+
+    >>> r = return_mapping(np.array([10.0]), np.array([0.6]), np.array([0.5]), np.array([1.0]),
+    ...                    np.array([1000.0]), 0.5)
+    >>> float(r.tangential_force[0]), bool(r.slipping[0]), float(r.slip_increment[0])
+    (-5.0, True, 0.095)
+    """
+    trial = -k_tangent * (xi - stick_xi) * length
+    limit = friction * normal_force
+    slipping = np.abs(trial) > limit
+    force = np.where(slipping, np.sign(trial) * limit, trial)
+    slip_increment = np.where(slipping, (np.abs(trial) - limit) / k_tangent, 0.0)
+    new_stick = xi + force / (k_tangent * length)
+    return FrictionResult(force, slipping, slip_increment, new_stick)
+
+
+def pair_forces(kin: PairKinematics, normal_force: np.ndarray, result: FrictionResult,
+                k_tangent: np.ndarray) -> np.ndarray:
+    """Force on the pair's nodes ``f = F_N ∇g + F_T (L∇ξ + c∇L)``, shape ``(p, 6)``."""
+    c = -result.tangential_force / (k_tangent * kin.length)
+    direction = kin.length[:, None] * kin.d_xi + c[:, None] * kin.d_length
+    return normal_force[:, None] * kin.d_gap + result.tangential_force[:, None] * direction
+
+
+def pair_tangent(kin: PairKinematics, normal_force: np.ndarray, k_normal: np.ndarray,
+                 result: FrictionResult, k_tangent: np.ndarray, friction: float) -> np.ndarray:
+    """Consistent tangent ``∂f/∂q`` of :func:`pair_forces`, shape ``(p, 6, 6)``."""
+    outer = lambda a, b: a[:, :, None] * b[:, None, :]  # noqa: E731  (p,6)x(p,6) -> (p,6,6)
+    L, F_T = kin.length, result.tangential_force
+    c = -F_T / (k_tangent * L)
+    T = L[:, None] * kin.d_xi + c[:, None] * kin.d_length
+    d_normal = -k_normal[:, None] * kin.d_gap
+    slip = result.slipping[:, None]
+    d_tangential = np.where(slip, (friction * np.sign(F_T))[:, None] * d_normal,
+                            -k_tangent[:, None] * T)
+    d_c = np.where(slip, -d_tangential / (k_tangent * L)[:, None]
+                   + (F_T / (k_tangent * L ** 2))[:, None] * kin.d_length, kin.d_xi)
+    geometric = (outer(kin.d_xi, kin.d_length) + L[:, None, None] * kin.h_xi
+                 + outer(kin.d_length, d_c) + c[:, None, None] * kin.h_length)
+    return (outer(kin.d_gap, d_normal) + normal_force[:, None, None] * kin.h_gap
+            + outer(T, d_tangential) + F_T[:, None, None] * geometric)
