@@ -32,7 +32,7 @@ HOURGLASS_BASE = np.array([1.0, -1.0, 1.0, -1.0])
 class Quad4(Element):
     """Four-node bilinear quadrilateral (CPE4-like), full 2×2 Gauss integration."""
 
-    cell_type, n_nodes, time_step_formula = "quad4", 4, "quad4"
+    cell_type, n_nodes = "quad4", 4
 
     def __init__(self):
         self.quadrature_points, self.quadrature_weights = square_rule(2)
@@ -64,6 +64,8 @@ class Quad4R(Quad4):
         ``c`` in ``[0, 1]``; default 0.05.
     """
 
+    time_step_formula = "quad4"
+
     def __init__(self, hourglass: str | None = "stiffness", coefficient: float = 0.05):
         super().__init__()
         if hourglass not in ("stiffness", "viscous", None):
@@ -76,7 +78,7 @@ class Quad4R(Quad4):
     def hourglass_vectors(self, x: np.ndarray, b: np.ndarray) -> np.ndarray:
         """Flanagan–Belytschko ``γ (n_el, 4)`` from corner coordinates ``x (n_el, 4, 2)`` and
         centroid gradients ``b (n_el, 4, 2)`` (``b[e, a, j] = ∂N_a/∂x_j``)."""
-        hx = x @ HOURGLASS_BASE                                    # (n_el, 2): h·x, h·y
+        hx = np.einsum("a,eaj->ej", HOURGLASS_BASE, x)               # (n_el, 2): h·x, h·y
         return 0.25 * (HOURGLASS_BASE - np.einsum("ej,eaj->ea", hx, b))
 
     def __repr__(self) -> str:

@@ -1,0 +1,266 @@
+"""A deformable body: one mesh block, one element type, one material (total Lagrangian).
+
+Arrays over ALL mesh points (``u``, ``v``: ``(n_points, 2)``) go in and out, so bodies that share
+a mesh simply add. Per element ``e`` and quadrature point ``q`` (see :mod:`.kinematics`)
+
+    F = I + Σ_a u_a ⊗ ∇₀N_a                               (n_el, n_qp, 3, 3), F_zz = 1
+    f_int,a = Σ_q P ∇₀N_a dV                               first Piola–Kirchhoff P
+    K_(ai)(bk) = Σ_q ∇₀N_aJ A_iJkL ∇₀N_bL dV,  A = ∂P/∂F   (material + geometric stiffness)
+
+plus, for ``Quad4R``, the hourglass forces of :mod:`.hourglass`, and, when the body moves, the
+bulk viscosity of :mod:`.bulk_viscosity`. Nodal sums go through a precomputed :class:`Scatter`.
+The lumped mass is HRZ (diagonal of the consistent mass, scaled per element to its mass
+``ρ A_e t``), so it sums to ``ρ · A · thickness`` and stays positive for quadratic elements.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from seatfem.elements import Element, Quad4R
+from seatfem.errors import check_range
+from seatfem.model.bulk_viscosity import BulkViscosity
+from seatfem.model.hourglass import HourglassControl
+from seatfem.model.kinematics import (check_orientation, det2, in_plane_deformation_gradient,
+                                      inv2, plane_strain, reference_geometry)
+from seatfem.model.scatter import Scatter
+from seatfem.model.time_step import (eigenvalue_time_steps, quad_time_steps,
+                                     triangle_time_steps, viscous_reduction)
+
+
+@dataclass(frozen=True)
+class BodyState:
+    """History of a body after a force call.
+
+    Attributes
+    ----------
+    material : Any
+        The material's state (leading shape ``(n_el, n_qp)``) or None.
+    volumetric_rate : (n_el,)
+        Element-mean ``ε̇_vol`` (1/s) of the call, for the bulk-viscosity step reduction.
+    hourglass_energy : float
+        Energy stored in the hourglass springs (stiffness form), J.
+    hourglass_power : float
+        Power dissipated by the viscous hourglass form, W.
+    bulk_viscosity_power : float
+        Power dissipated by bulk viscosity, W.
+    """
+
+    material: Any
+    volumetric_rate: np.ndarray
+    hourglass_energy: float = 0.0
+    hourglass_power: float = 0.0
+    bulk_viscosity_power: float = 0.0
+
+
+class Body:
+    """Mesh block + element + material → internal force, tangent, mass, stable step.
+
+    Parameters
+    ----------
+    mesh : seatfem.mesh.Mesh
+    part : str
+        Which block of ``mesh``.
+    element : seatfem.elements.Element
+        Must fit the block's cell type.
+    material : seatfem.materials.Material
+    thickness : float
+        Out-of-plane depth in m (> 0).
+    bulk_viscosity : BulkViscosity or None
+        Default ``BulkViscosity()`` (b₁ = 0.06, b₂ = 1.2); None switches it off. It only acts
+        when the velocity is nonzero, so static solutions are unaffected.
+    """
+
+    def __init__(self, mesh, part: str, element: Element, material, thickness: float = 1.0,
+                 bulk_viscosity: BulkViscosity | None = BulkViscosity()):
+        block = mesh.block(part)
+        element.check_cells(block.cell_type, block.cells)
+        self.part, self.element, self.material = part, element, material
+        self.thickness = check_range("thickness", thickness, 0.0, low_open=True)
+        self.bulk_viscosity = bulk_viscosity
+        self.cells = np.asarray(block.cells, dtype=np.int64)
+        self.n_points = mesh.n_points
+        self.nodes = np.unique(self.cells)
+        self.first_element = 0
+        for other in mesh.blocks:
+            if other is block:
+                break
+            self.first_element += len(other.cells)
+        self.reference = mesh.points[self.cells]                          # (n_el, n_en, 2)
+        rule = element.quadrature_points, element.quadrature_weights
+        geometry = reference_geometry(self.reference, element.shape_gradients(rule[0]), rule[1],
+                                      self.thickness, first_element=self.first_element, part=part)
+        self.gradients, self.volumes = geometry.gradients, geometry.volumes
+        self.scatter = Scatter(self.cells, self.n_points)
+        self.density = float(material.density)
+        self.element_mass = self._hrz_mass()                              # (n_el, n_en)
+        self.hourglass = self._hourglass() if isinstance(element, Quad4R) else None
+
+    @property
+    def n_elements(self) -> int:
+        return len(self.cells)
+
+    def _hrz_mass(self) -> np.ndarray:
+        points, weights = self.element.mass_quadrature
+        N = self.element.shape_functions(points)                          # (n_qp, n_en)
+        geometry = reference_geometry(self.reference, self.element.shape_gradients(points),
+                                      weights, self.thickness, part=self.part)
+        diag = self.density * geometry.volumes @ (N * N)                  # (n_el, n_en)
+        total = self.density * geometry.volumes.sum(axis=1)               # (n_el,)
+        return diag * (total / diag.sum(axis=1))[:, None]
+
+    def _hourglass(self) -> HourglassControl:
+        b = self.gradients[:, 0]                                          # (n_el, 4, 2)
+        m = self.material
+        wave_speed = np.sqrt((m.bulk_modulus + 4.0 * m.shear_modulus / 3.0) / self.density)
+        return HourglassControl(self.element.hourglass_vectors(self.reference, b),
+                                b, self.volumes[:, 0], self.element.hourglass,
+                                self.element.coefficient, m.shear_modulus, self.density,
+                                wave_speed)
+
+    # ----------------------------------------------------------------------------- kinematics
+    def _deformation(self, u_cells: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``F2 (n_el, n_qp, 2, 2)`` and ``J (n_el, n_qp)``; NumericalFailure if inverted."""
+        F2 = in_plane_deformation_gradient(self.gradients, u_cells)
+        J = det2(F2)
+        check_orientation(J, self.first_element, self.part)
+        if self.element.cell_type == "quad4":                        # corners too (Quad4R)
+            x = self.reference + u_cells
+            corner = np.cross(np.roll(x, -1, axis=1) - x, np.roll(x, 1, axis=1) - x)
+            check_orientation(corner, self.first_element, self.part)
+        return F2, J
+
+    def _lengths(self, x: np.ndarray) -> np.ndarray:
+        """Characteristic element length ``L_e = c_d Δt_e`` (n_el,) in the configuration ``x``."""
+        if self.element.time_step_formula == "quad4":
+            return quad_time_steps(x, 1.0)
+        if self.element.time_step_formula == "tri3":
+            return triangle_time_steps(x, 1.0)
+        area = (self.volumes * 1.0).sum(axis=1) / self.thickness
+        return np.sqrt(area) / 2.0
+
+    def _bulk_viscous(self, u_cells, v_cells, F, F2, J, mat_state):
+        """Bulk-viscous ``P (n_el, n_qp, 2, 2)``, ``∂p/∂ε̇ · J dV (n_el, n_qp)``, current
+        gradients ``(n_el, n_qp, n_en, 2)``, rate ``(n_el,)`` and power (W)."""
+        Fdot = np.einsum("eai,eqaj->eqij", v_cells, self.gradients)
+        Finv, _ = inv2(F2)
+        rate = np.einsum("eqij,eqji->eq", Fdot, Finv)                     # tr(Ḟ F⁻¹)
+        wave = np.sqrt(self.material.dilatational_modulus(F, mat_state) / self.density)
+        length = self._lengths(self.reference + u_cells)[:, None]
+        bv = self.bulk_viscosity
+        p = bv.pressure(rate, self.density, wave, length)
+        slope = bv.pressure_slope(rate, self.density, wave, length) * J * self.volumes
+        P = (J * p)[..., None, None] * np.swapaxes(Finv, -1, -2)
+        power = float(np.sum(p * rate * J * self.volumes))
+        current = np.einsum("eqaJ,eqJj->eqaj", self.gradients, Finv)
+        return P, slope, current, rate.mean(axis=1), power
+
+    def _forces(self, u, v, F, F2, J, P, mat_state, with_damping=False):
+        """Element forces ``(n_el, n_en, 2)``, optional damping matrices, and the trial state."""
+        u_cells = u[self.cells]
+        P2 = P[..., :2, :2]
+        rate, power_bv, C = np.zeros(self.n_elements), 0.0, None
+        if self.bulk_viscosity is not None and v is not None and np.any(v[self.nodes]):
+            v_cells = v[self.cells]
+            Pbv, slope, current, rate, power_bv = self._bulk_viscous(u_cells, v_cells, F, F2, J,
+                                                                     mat_state)
+            P2 = P2 + Pbv
+            if with_damping:
+                C = np.einsum("eqai,eqbk,eq->eaibk", current, current, slope, optimize=True)
+                C = C.reshape(self.n_elements, 2 * self.element.n_nodes, -1)
+        fe = np.einsum("eqaj,eqij,eq->eai", self.gradients, P2, self.volumes, optimize=True)
+        energy_hg = power_hg = 0.0
+        if self.hourglass is not None and self.hourglass.active:
+            v_cells = np.zeros_like(u_cells) if v is None else v[self.cells]
+            f_hg, energy_hg, power_hg = self.hourglass.force(u_cells, v_cells)
+            fe = fe + f_hg
+            if with_damping and self.hourglass.form == "viscous":
+                C = self.hourglass.matrix() if C is None else C + self.hourglass.matrix()
+        state = BodyState(mat_state, rate, energy_hg, power_hg, power_bv)
+        return fe, C, state
+
+    # ----------------------------------------------------------------------------- interface
+    def initial_state(self) -> BodyState:
+        shape = self.volumes.shape
+        return BodyState(self.material.initial_state(shape), np.zeros(self.n_elements))
+
+    def internal_force(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState
+                       ) -> tuple[np.ndarray, BodyState]:
+        """``f_int (n_points, 2)`` in N and the trial state; ``u``, ``v`` are ``(n_points, 2)``."""
+        F2, J = self._deformation(u[self.cells])
+        F = plane_strain(F2)
+        P, mat_state = self.material.first_piola_kirchhoff(F, state.material, dt)
+        fe, _, trial = self._forces(u, v, F, F2, J, P, mat_state)
+        return self.scatter.vector(fe), trial
+
+    def tangent(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState):
+        """``(f_int (n_points, 2), K, C or None, trial_state)``; ``K = ∂f/∂u`` and ``C = ∂f/∂v``
+        are CSR ``(2 n_points, 2 n_points)``.
+
+        ``K`` is exact at rest; with motion it leaves out the dependence of the bulk-viscous
+        pressure on ``u`` (its velocity dependence is ``C``).
+        """
+        F2, J = self._deformation(u[self.cells])
+        F = plane_strain(F2)
+        P, A, mat_state = self.material.stress_and_tangent(F, state.material, dt)
+        fe, Ce, trial = self._forces(u, v, F, F2, J, P, mat_state, with_damping=True)
+        n = 2 * self.element.n_nodes
+        Ke = np.einsum("eqaJ,eqiJkL,eqbL,eq->eaibk", self.gradients, A[..., :2, :2, :2, :2],
+                       self.gradients, self.volumes, optimize=True).reshape(-1, n, n)
+        if self.hourglass is not None and self.hourglass.form == "stiffness":
+            Ke = Ke + self.hourglass.matrix()
+        C = None if Ce is None else self.scatter.matrix(Ce)
+        return self.scatter.vector(fe), self.scatter.matrix(Ke), C, trial
+
+    def lumped_mass(self) -> np.ndarray:
+        """Nodal masses ``(n_points,)`` in kg (zero off the body); sum = ρ · A · thickness."""
+        return np.bincount(self.cells.ravel(), weights=self.element_mass.ravel(),
+                           minlength=self.n_points)
+
+    def gravity_force(self, g: tuple[float, float] = (0.0, -9.81)) -> np.ndarray:
+        """Weight of the lumped masses, ``(n_points, 2)`` in N."""
+        return self.lumped_mass()[:, None] * np.asarray(g, dtype=float)
+
+    def element_time_steps(self, u: np.ndarray, state: BodyState) -> np.ndarray:
+        """Stable central-difference step of each element ``(n_el,)`` in s (no safety factor),
+        with the current dilatational speed and the bulk-viscosity reduction."""
+        u_cells = u[self.cells]
+        F2, J = self._deformation(u_cells)
+        modulus = self.material.dilatational_modulus(plane_strain(F2), state.material).max(axis=1)
+        wave = np.sqrt(modulus / self.density)
+        x = self.reference + u_cells
+        formula = self.element.time_step_formula
+        if formula == "quad4":
+            dt = quad_time_steps(x, wave)
+        elif formula == "tri3":
+            dt = triangle_time_steps(x, wave)
+        else:
+            Finv, _ = inv2(F2)
+            current = np.einsum("eqaJ,eqJj->eqaj", self.gradients, Finv)
+            shear = np.minimum(self.material.shear_modulus, modulus / 2.0)
+            dt = eigenvalue_time_steps(current, J * self.volumes, self.element_mass, modulus,
+                                       shear)
+        if self.bulk_viscosity is not None:
+            xi = self.bulk_viscosity.damping_fraction(state.volumetric_rate, wave, dt * wave)
+            dt = dt * viscous_reduction(xi)
+        return dt
+
+    def stable_time_step(self, u: np.ndarray, state: BodyState) -> float:
+        """``min`` of :meth:`element_time_steps`, in s."""
+        return float(self.element_time_steps(u, state).min())
+
+    def cauchy_stress(self, u: np.ndarray, state: BodyState) -> np.ndarray:
+        """Cauchy stress ``(n_el, n_qp, 3, 3)`` in Pa at the quadrature points."""
+        F2, _ = self._deformation(u[self.cells])
+        return self.material.cauchy_stress(plane_strain(F2), state.material)
+
+    def von_mises(self, u: np.ndarray, state: BodyState) -> np.ndarray:
+        """von Mises stress ``(n_el,)`` in Pa of the volume-averaged element stress,
+        ``√(½[(σ₁₁−σ₂₂)² + (σ₂₂−σ₃₃)² + (σ₃₃−σ₁₁)²] + 3(σ₁₂² + σ₂₃² + σ₃₁²))``."""
+        w = self.volumes / self.volumes.sum(axis=1, keepdims=True)
+        s = np.einsum("eq,eqij->eij", w, self.cauchy_stress(u, state))
+        d = s - np.trace(s, axis1=1, axis2=2)[:, None, None] * np.eye(3) / 3.0
+        return np.sqrt(1.5 * np.einsum("eij,eij->e", d, d))

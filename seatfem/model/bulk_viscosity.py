@@ -1,0 +1,56 @@
+"""Bulk viscosity: a volumetric viscous pressure that damps ringing at the highest frequencies
+of explicit dynamics and smears shocks over a few elements.
+
+With the volumetric strain rate ``ε̇_vol = tr(D) = J̇/J``, element length ``L_e``, density ``ρ``
+and current dilatational wave speed ``c_d``:
+
+    p₁ = b₁ ρ c_d L_e ε̇_vol                              (linear, always)
+    p₂ = ρ (b₂ L_e)² |ε̇_vol| min(0, ε̇_vol)               (quadratic, compression only)
+    σ_bv = (p₁ + p₂) I   (Cauchy, in-plane and out-of-plane), P_bv = J σ_bv F⁻ᵀ
+
+The dissipated power ``∫ σ_bv : D dv = (p₁ + p₂) ε̇_vol J dV`` is never negative. It lowers the
+stable step by the damping fraction of the highest mode
+
+    ξ = b₁ − b₂² (L_e / c_d) min(0, ε̇_vol),   Δt ← Δt (√(1 + ξ²) − ξ).
+
+>>> bv = BulkViscosity()
+>>> round(float(bv.pressure(np.array(-10.0), 60.0, 5.0, 0.01)), 6)  # p1 = -1.8, p2 = -0.864
+-2.664
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from seatfem.errors import check_range
+
+
+@dataclass(frozen=True)
+class BulkViscosity:
+    """Coefficients ``b₁`` (linear, default 0.06) and ``b₂`` (quadratic, default 1.2)."""
+
+    linear: float = 0.06
+    quadratic: float = 1.2
+
+    def __post_init__(self):
+        check_range("linear", self.linear, 0.0)
+        check_range("quadratic", self.quadratic, 0.0)
+
+    def pressure(self, rate: np.ndarray, density: float, wave_speed: np.ndarray,
+                 length: np.ndarray) -> np.ndarray:
+        """``p₁ + p₂`` in Pa (negative in compression); all arguments broadcast, ``(...)``."""
+        quad = density * (self.quadratic * length) ** 2 * np.abs(rate) * np.minimum(rate, 0.0)
+        return self.linear * density * wave_speed * length * rate + quad
+
+    def pressure_slope(self, rate: np.ndarray, density: float, wave_speed: np.ndarray,
+                       length: np.ndarray) -> np.ndarray:
+        """``∂(p₁ + p₂)/∂ε̇_vol`` in Pa·s, ``(...)`` — the damping of implicit integrators."""
+        quad = 2.0 * density * (self.quadratic * length) ** 2 * np.abs(np.minimum(rate, 0.0))
+        return self.linear * density * wave_speed * length + quad
+
+    def damping_fraction(self, rate: np.ndarray, wave_speed: np.ndarray,
+                         length: np.ndarray) -> np.ndarray:
+        """``ξ`` of the highest element mode, ``(...)``."""
+        return self.linear - self.quadratic**2 * (length / wave_speed) * np.minimum(rate, 0.0)

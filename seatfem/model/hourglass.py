@@ -1,0 +1,76 @@
+"""Flanagan–Belytschko hourglass forces of one-point quadrilaterals, for a whole block.
+
+Per element, with the hourglass shape vector ``γ (4,)`` (see
+:class:`seatfem.elements.Quad4R`) and the nodal displacements ``u (4, 2)`` / velocities ``v``:
+
+    q_i = Σ_a γ_a u_ai,  q̇_i = Σ_a γ_a v_ai           hourglass amplitudes (2,)
+    f_ai = Q_i γ_a                                      resisting nodal forces
+    stiffness form:  Q = κ_s q,  κ_s = c · 2G · A t (b·b),  energy  E = ½ κ_s q·q
+    viscous form:    Q = κ_v q̇,  κ_v = c · ρ c_d A t √(b·b),  power  P = κ_v q̇·q̇
+
+``b`` are the centroid gradients, ``A`` the area, ``t`` the thickness, all in the reference
+configuration (total Lagrangian), and ``G``, ``c_d`` the small-strain shear modulus and
+dilatational wave speed of the material. Because ``γ`` is orthogonal to linear fields, these
+forces vanish for every homogeneous deformation, and they do not resist rigid translation; for
+large rotations the stiffness form (on total displacements) is an approximation that the
+rotation test quantifies.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+class HourglassControl:
+    """Precomputed hourglass data of a block of ``Quad4R`` cells.
+
+    Parameters
+    ----------
+    gamma : (n_el, 4)
+        Hourglass shape vectors.
+    b : (n_el, 4, 2)
+        Centroid gradients ``∂N_a/∂X_j``.
+    volume : (n_el,)
+        ``A t`` in m³.
+    form : {"stiffness", "viscous", None}
+    coefficient : float
+    shear_modulus, density, wave_speed : float
+        ``G`` (Pa), ``ρ`` (kg/m³), ``c_d`` (m/s) of the material at small strain.
+    """
+
+    def __init__(self, gamma: np.ndarray, b: np.ndarray, volume: np.ndarray, form: str | None,
+                 coefficient: float, shear_modulus: float, density: float, wave_speed: float):
+        self.gamma, self.form = gamma, form
+        bb = np.einsum("eaj,eaj->e", b, b)
+        c = 0.0 if form is None else coefficient
+        if form == "stiffness":
+            self.kappa = c * 2.0 * shear_modulus * volume * bb          # (n_el,) N/m
+        else:
+            self.kappa = c * density * wave_speed * volume * np.sqrt(bb)  # (n_el,) kg/s
+
+    @property
+    def active(self) -> bool:
+        return self.form is not None
+
+    def amplitudes(self, w_cells: np.ndarray) -> np.ndarray:
+        """``q = γ · w`` for nodal vectors ``w_cells (n_el, 4, 2)``: returns ``(n_el, 2)``."""
+        return np.einsum("ea,eai->ei", self.gamma, w_cells)
+
+    def force(self, u_cells: np.ndarray, v_cells: np.ndarray) -> tuple[np.ndarray, float, float]:
+        """Element forces ``(n_el, 4, 2)``, stored energy (J) and dissipated power (W)."""
+        stiff = self.form == "stiffness"
+        q = self.amplitudes(u_cells if stiff else v_cells)
+        Q = self.kappa[:, None] * q                                       # (n_el, 2)
+        f = self.gamma[:, :, None] * Q[:, None, :]
+        energy = 0.5 * float(np.einsum("ei,ei->", Q, q)) if stiff else 0.0
+        power = 0.0 if stiff else float(np.einsum("ei,ei->", Q, q))
+        return f, energy, power
+
+    def matrix(self) -> np.ndarray:
+        """``κ γ_a γ_b δ_ik`` as element matrices ``(n_el, 8, 8)`` (rows ``2a + i``): the
+        stiffness for the stiffness form, the damping for the viscous form."""
+        gg = self.kappa[:, None, None] * self.gamma[:, :, None] * self.gamma[:, None, :]
+        out = np.zeros((gg.shape[0], 4, 2, 4, 2))
+        out[:, :, 0, :, 0] = gg
+        out[:, :, 1, :, 1] = gg
+        return out.reshape(-1, 8, 8)

@@ -1,0 +1,102 @@
+"""Total-Lagrangian kinematics of a cell block: reference gradients and the deformation gradient.
+
+With reference coordinates ``X`` and the isoparametric map, at every quadrature point
+
+    J = ∂X/∂ξ = Σ_a X_a ⊗ ∂N_a/∂ξ          (2 × 2)
+    ∇₀N_a = J⁻ᵀ ∂N_a/∂ξ                     (reference gradients, stored once)
+    dV = w_q det J · thickness              (reference volume of the point)
+    F = I + Σ_a u_a ⊗ ∇₀N_a                 (in-plane block; F_zz = 1)
+
+Everything is computed for all elements at once; shapes are written on every function.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from seatfem.errors import InputError, NumericalFailure
+
+
+@dataclass(frozen=True)
+class ReferenceGeometry:
+    """Precomputed reference data of a block.
+
+    Attributes
+    ----------
+    gradients : (n_el, n_qp, n_en, 2)
+        ``∂N_a/∂X_J`` at each quadrature point.
+    volumes : (n_el, n_qp)
+        ``w_q det J_q · thickness`` in m³.
+    """
+
+    gradients: np.ndarray
+    volumes: np.ndarray
+
+
+def jacobians(coordinates: np.ndarray, shape_gradients: np.ndarray) -> np.ndarray:
+    """``J[e, q] = Σ_a x[e, a] ⊗ ∂N_a/∂ξ(ξ_q)``: ``(n_el, n_en, 2)``, ``(n_qp, n_en, 2)`` →
+    ``(n_el, n_qp, 2, 2)``."""
+    return np.einsum("eai,qaj->eqij", coordinates, shape_gradients)
+
+
+def det2(m: np.ndarray) -> np.ndarray:
+    """Determinant of the trailing 2 × 2 block: ``(..., 2, 2)`` → ``(...)``."""
+    return m[..., 0, 0] * m[..., 1, 1] - m[..., 0, 1] * m[..., 1, 0]
+
+
+def inv2(m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Inverse and determinant of the trailing 2 × 2 block: ``(..., 2, 2)`` → same, ``(...)``."""
+    det = det2(m)
+    inv = np.empty_like(m)
+    inv[..., 0, 0], inv[..., 1, 1] = m[..., 1, 1] / det, m[..., 0, 0] / det
+    inv[..., 0, 1], inv[..., 1, 0] = -m[..., 0, 1] / det, -m[..., 1, 0] / det
+    return inv, det
+
+
+def reference_geometry(coordinates: np.ndarray, shape_gradients: np.ndarray,
+                       weights: np.ndarray, thickness: float, *, first_element: int = 0,
+                       part: str = "") -> ReferenceGeometry:
+    """Reference gradients and volumes of cells ``coordinates (n_el, n_en, 2)``.
+
+    ``shape_gradients (n_qp, n_en, 2)`` and ``weights (n_qp,)`` are the element's rule.
+    Raises :class:`InputError` naming the first cell (global index ``first_element + e``) whose
+    Jacobian is not positive (an inverted or clockwise cell).
+    """
+    jac = jacobians(coordinates, shape_gradients)
+    inv, det = inv2(jac)
+    bad = np.flatnonzero((det <= 0).any(axis=1))
+    if bad.size:
+        e = int(bad[0])
+        raise InputError(f"mesh cell {first_element + e} of part {part!r} is inverted or clockwise "
+                         f"(det J = {det[e].min():.3g}); {bad.size} such cells: must be "
+                         f"counter-clockwise with det J > 0")
+    gradients = np.einsum("qaj,eqji->eqai", shape_gradients, inv)
+    return ReferenceGeometry(gradients=gradients, volumes=det * weights * thickness)
+
+
+def in_plane_deformation_gradient(gradients: np.ndarray, u_cells: np.ndarray) -> np.ndarray:
+    """``F = I + Σ_a u_a ⊗ ∇₀N_a``: ``(n_el, n_qp, n_en, 2)``, ``(n_el, n_en, 2)`` →
+    ``(n_el, n_qp, 2, 2)``."""
+    F = np.einsum("eai,eqaj->eqij", u_cells, gradients)
+    F[..., 0, 0] += 1.0
+    F[..., 1, 1] += 1.0
+    return F
+
+
+def plane_strain(F2: np.ndarray) -> np.ndarray:
+    """Embed an in-plane block ``(..., 2, 2)`` into a 3 × 3 tensor with ``F_zz = 1``."""
+    F = np.zeros(F2.shape[:-2] + (3, 3))
+    F[..., :2, :2] = F2
+    F[..., 2, 2] = 1.0
+    return F
+
+
+def check_orientation(J: np.ndarray, first_element: int, part: str) -> None:
+    """Raise :class:`NumericalFailure` at the first element with ``det ≤ 0`` in ``J (n_el, k)``."""
+    bad = np.flatnonzero(~(J > 0.0).all(axis=1))
+    if bad.size:
+        e = int(bad[0])
+        raise NumericalFailure(f"inverted element in part {part!r} (det F = {J[e].min():.3g}; "
+                               f"{bad.size} elements inverted)", element=first_element + e)

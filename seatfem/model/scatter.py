@@ -1,0 +1,63 @@
+"""Element-to-global assembly by precomputed index maps (no Python loop over elements).
+
+Global dof numbering is ``dof = 2 · node + component``. For a block of cells ``(n_el, n_en)``:
+
+* vectors: every element entry ``f_e[a, i]`` adds into ``f[2 · cells[e, a] + i]`` — one
+  ``np.bincount`` with the precomputed index;
+* matrices: the ``(2 n_en)²`` entries of each element matrix land at fixed positions of the
+  CSR data array of the assembled matrix. Those positions are found once (sorting the
+  ``(row, col)`` keys), so each assembly is one ``np.bincount`` that sums duplicates, plus
+  the wrapping of ready-made ``indices`` / ``indptr`` arrays.
+
+>>> import numpy as np
+>>> s = Scatter(np.array([[0, 1], [1, 2]]), n_points=3)
+>>> s.vector(np.ones((2, 2, 2)))[:, 0].tolist()
+[1.0, 2.0, 1.0]
+>>> float(s.matrix(np.ones((2, 4, 4))).toarray()[2, 2])
+2.0
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+
+class Scatter:
+    """Index maps of one cell block into vectors ``(n_points, 2)`` and matrices
+    ``(2 n_points, 2 n_points)``.
+
+    Parameters
+    ----------
+    cells : (n_el, n_en) int
+        Global node ids of each cell.
+    n_points : int
+        Number of mesh points (all of them, not only this block's).
+    """
+
+    def __init__(self, cells: np.ndarray, n_points: int):
+        n_el, n_en = cells.shape
+        self.n_points = n_points
+        dofs = (2 * cells[:, :, None] + np.arange(2)).reshape(n_el, 2 * n_en)   # (n_el, nd)
+        self.vector_index = dofs.ravel()
+        n_dof = 2 * n_points
+        rows = np.repeat(dofs, 2 * n_en, axis=1).ravel()
+        cols = np.tile(dofs, (1, 2 * n_en)).ravel()
+        keys, self.matrix_index = np.unique(rows * n_dof + cols, return_inverse=True)
+        self.indices = (keys % n_dof).astype(np.int32 if n_dof < 2**31 else np.int64)
+        counts = np.bincount(keys // n_dof, minlength=n_dof)
+        self.indptr = np.concatenate([[0], np.cumsum(counts)]).astype(self.indices.dtype)
+        self.nnz = keys.size
+
+    def vector(self, element_vectors: np.ndarray) -> np.ndarray:
+        """Sum ``(n_el, n_en, 2)`` element vectors into nodal vectors ``(n_points, 2)``."""
+        out = np.bincount(self.vector_index, weights=element_vectors.ravel(),
+                          minlength=2 * self.n_points)
+        return out.reshape(self.n_points, 2)
+
+    def matrix(self, element_matrices: np.ndarray) -> sp.csr_matrix:
+        """Sum ``(n_el, 2 n_en, 2 n_en)`` element matrices (rows/cols ordered ``2 a + i``)
+        into a CSR matrix ``(2 n_points, 2 n_points)``."""
+        data = np.bincount(self.matrix_index, weights=element_matrices.ravel(), minlength=self.nnz)
+        n = 2 * self.n_points
+        return sp.csr_matrix((data, self.indices, self.indptr), shape=(n, n))
