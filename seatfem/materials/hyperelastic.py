@@ -1,0 +1,100 @@
+"""Isotropic hyperelastic materials written in principal stretches.
+
+A subclass provides only :meth:`Hyperelastic.principal_response` (τ_a, θ_ab and, for the
+tangent, ∂τ_a/∂e_b) and :meth:`Hyperelastic.principal_energy`; this class turns them into
+stresses and tangents for plane-strain and general F (see :mod:`seatfem.materials.principal`).
+"""
+
+from __future__ import annotations
+
+from abc import abstractmethod
+
+import numpy as np
+
+from seatfem.materials.base import Material
+from seatfem.materials.kinematics import PAIRS, GeneralKinematics, PlaneStrainKinematics, is_plane_strain
+from seatfem.materials.principal import (PrincipalResponse, dilatational_modulus, general_stress,
+                                         general_tangent, plane_strain_stress, plane_strain_tangent)
+
+
+def kinematics(F: np.ndarray):
+    """Plane-strain closed form when F allows it, otherwise the eigen-decomposition route."""
+    return PlaneStrainKinematics(F) if is_plane_strain(F) else GeneralKinematics(F)
+
+
+def stress_from_response(kin, response: PrincipalResponse) -> np.ndarray:
+    """P (..., 3, 3) from a principal response, by the route that matches ``kin``."""
+    return plane_strain_stress(kin, response) if kin.plane else general_stress(kin, response)
+
+
+def tangent_from_response(kin, response: PrincipalResponse) -> np.ndarray:
+    """A (..., 3, 3, 3, 3) from a principal response with ``dtau``."""
+    return plane_strain_tangent(kin, response) if kin.plane else general_tangent(kin, response)
+
+
+class Hyperelastic(Material):
+    """Stateless isotropic hyperelastic material ``W(λ₁, λ₂, λ₃)``; ``τ_a = ∂W/∂e_a``."""
+
+    @abstractmethod
+    def principal_response(self, lam: tuple, log_lam: tuple, J, log_J, *, pairs=PAIRS,
+                           tangent: bool = False) -> PrincipalResponse:
+        """Principal Kirchhoff stresses (and divided differences θ for ``pairs``, and ∂τ_a/∂e_b).
+
+        Parameters
+        ----------
+        lam, log_lam : tuples of three arrays (...) or floats: λ_a and e_a = ln λ_a
+        J, log_J : (...) arrays: det F and ln det F
+        pairs : index pairs for θ_ab
+        tangent : also return ``dtau``
+        """
+
+    @abstractmethod
+    def principal_energy(self, lam: tuple, log_lam: tuple, J, log_J) -> np.ndarray:
+        """Strain energy per unit reference volume W in J/m³, shape (...)."""
+
+    # --- the Material interface --------------------------------------------------------------
+    def response(self, kin, *, tangent: bool = False) -> PrincipalResponse:
+        """Principal response at the stretches of ``kin`` (only θ₁₂ for a plane-strain stress)."""
+        pairs = PAIRS if (tangent or not kin.plane) else PAIRS[:1]
+        return self.principal_response(kin.lam, kin.log_lam, kin.J, kin.log_J, pairs=pairs,
+                                       tangent=tangent)
+
+    def first_piola_kirchhoff(self, F, state=None, dt=0.0):
+        kin = kinematics(F)
+        return stress_from_response(kin, self.response(kin)), None
+
+    def stress_and_tangent(self, F, state=None, dt=0.0):
+        kin = kinematics(F)
+        r = self.response(kin, tangent=True)
+        return stress_from_response(kin, r), tangent_from_response(kin, r), None
+
+    def dilatational_modulus(self, F, state=None):
+        kin = kinematics(F)
+        return dilatational_modulus(self.response(kin, tangent=True))
+
+    def strain_energy(self, F: np.ndarray) -> np.ndarray:
+        """Strain energy density W(F) in J/m³, shape (...)."""
+        kin = kinematics(F)
+        return self.principal_energy(kin.lam, kin.log_lam, kin.J, kin.log_J)
+
+    def principal_kirchhoff(self, lam: np.ndarray) -> np.ndarray:
+        """Principal Kirchhoff stresses for principal stretches ``lam`` (..., 3); returns (..., 3)."""
+        lam = np.asarray(lam, dtype=float)
+        ls = tuple(lam[..., a] for a in range(3))
+        logs = tuple(np.log(x) for x in ls)
+        J = ls[0] * ls[1] * ls[2]
+        r = self.principal_response(ls, logs, J, np.log(J))
+        return np.stack([np.broadcast_to(t, J.shape) for t in r.tau], axis=-1)
+
+    def principal_tangent(self, lam: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(τ (..., 3), θ (..., 3) for kinematics.PAIRS, D = ∂τ_a/∂e_b (..., 3, 3))`` at ``lam`` (..., 3)."""
+        lam = np.asarray(lam, dtype=float)
+        ls = tuple(lam[..., a] for a in range(3))
+        logs = tuple(np.log(x) for x in ls)
+        J = ls[0] * ls[1] * ls[2]
+        r = self.principal_response(ls, logs, J, np.log(J), tangent=True)
+        tau = np.stack([np.broadcast_to(t, J.shape) for t in r.tau], axis=-1)
+        theta = np.stack([np.broadcast_to(t, J.shape) for t in r.theta], axis=-1)
+        D = np.stack([np.stack([np.broadcast_to(x, J.shape) for x in row], axis=-1) for row in r.dtau],
+                     axis=-2)
+        return tau, theta, D

@@ -1,0 +1,88 @@
+"""Ogden–Storåkers hyperfoam: a highly compressible elastomeric foam.
+
+Strain energy (total, not isochoric, principal stretches λ_a, J = λ₁λ₂λ₃):
+
+``W = Σ_i 2μ_i/α_i² [λ₁^α_i + λ₂^α_i + λ₃^α_i − 3 + (J^(−α_i β_i) − 1)/β_i]``
+
+Principal Kirchhoff stress ``τ_a = ∂W/∂e_a = Σ_i (2μ_i/α_i)(λ_a^α_i − J^(−α_i β_i))``;
+small-strain moduli ``μ0 = Σ μ_i``, ``K0 = Σ 2μ_i (1/3 + β_i)``; each β_i fixes the Poisson
+ratio of its term, ``ν_i = β_i/(1 + 2β_i)``.
+
+The divided difference that keeps the tangent finite at equal stretches,
+``θ_ab = Σ_i (2μ_i/α_i) λ_b^(α_i − 2) · expm1(α_i Δ)/expm1(2Δ)``, ``Δ = e_a − e_b``,
+tends to ``Σ_i μ_i λ^(α_i − 2)`` as Δ → 0.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from seatfem.errors import InputError, check_range
+from seatfem.materials.hyperelastic import Hyperelastic
+from seatfem.materials.kinematics import PAIRS, expm1_over
+from seatfem.materials.principal import PrincipalResponse
+
+
+class Hyperfoam(Hyperelastic):
+    """Hyperfoam of order N = len(mu) ≤ 6.
+
+    Parameters
+    ----------
+    mu : sequence of float, Pa
+    alpha : sequence of float, dimensionless; μ_i α_i > 0
+    beta : sequence of float, dimensionless; β_i > −1/3
+    density : float, kg/m³
+
+    >>> foam = Hyperfoam(mu=[4.81e3, 3.6e3], alpha=[19.8, 19.8], beta=[0.0145, 0.0065], density=60.0)
+    >>> round(foam.shear_modulus), round(foam.bulk_modulus)
+    (8410, 5761)
+    """
+
+    def __init__(self, mu, alpha, beta, density: float):
+        super().__init__(density)
+        mu, alpha, beta = (np.atleast_1d(np.asarray(x, dtype=float)) for x in (mu, alpha, beta))
+        if not (len(mu) == len(alpha) == len(beta)) or not 1 <= len(mu) <= 6:
+            raise InputError(f"mu, alpha, beta have lengths {len(mu)}, {len(alpha)}, {len(beta)}: "
+                             "they must be equal and between 1 and 6")
+        for i in range(len(mu)):
+            check_range(f"mu[{i}]*alpha[{i}]", mu[i] * alpha[i], 0.0, low_open=True)
+            check_range(f"beta[{i}]", beta[i], -1.0 / 3.0, low_open=True)
+        self.mu, self.alpha, self.beta = mu, alpha, beta
+        # terms that share an exponent share their λ^α: coefficients Σ 2μ_i/α_i per unique α
+        self._alphas = np.unique(alpha)
+        self._alpha_coef = [float(np.sum(2.0 * mu[alpha == a] / a)) for a in self._alphas]
+
+    @property
+    def shear_modulus(self) -> float:
+        return float(np.sum(self.mu))
+
+    @property
+    def bulk_modulus(self) -> float:
+        return float(np.sum(2.0 * self.mu * (1.0 / 3.0 + self.beta)))
+
+    def principal_response(self, lam, log_lam, J, log_J, *, pairs=PAIRS, tangent=False):
+        powers = [[np.exp(a * e) for e in log_lam] for a in self._alphas]        # λ_a^α
+        volume = [2.0 * m / a * np.exp(-a * b * log_J) for m, a, b in zip(self.mu, self.alpha, self.beta)]
+        pressure_like = sum(volume)
+        tau = tuple(sum(c * p[k] for c, p in zip(self._alpha_coef, powers)) - pressure_like
+                    for k in range(3))
+        theta = []
+        for a, b in pairs:
+            delta = log_lam[a] - log_lam[b]
+            denominator = expm1_over(delta, 2.0) * (lam[b] * lam[b])
+            theta.append(sum(c * p[b] * expm1_over(delta, al)
+                             for c, p, al in zip(self._alpha_coef, powers, self._alphas)) / denominator)
+        dtau = None
+        if tangent:
+            vol = sum(v * a * b for v, a, b in zip(volume, self.alpha, self.beta))
+            diag = [sum(c * al * p[k] for c, p, al in zip(self._alpha_coef, powers, self._alphas))
+                    for k in range(3)]
+            dtau = tuple(tuple(diag[a] + vol if a == b else vol for b in range(3)) for a in range(3))
+        return PrincipalResponse(tau, tuple(theta), dtau)
+
+    def principal_energy(self, lam, log_lam, J, log_J):
+        W = 0.0
+        for m, a, b in zip(self.mu, self.alpha, self.beta):
+            volumetric = np.expm1(-a * b * log_J) / b if b != 0.0 else -a * log_J
+            W = W + 2.0 * m / a**2 * (sum(np.exp(a * e) for e in log_lam) - 3.0 + volumetric)
+        return W

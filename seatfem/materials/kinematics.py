@@ -1,0 +1,145 @@
+"""Principal stretches and directions of a deformation gradient, fast for plane strain.
+
+Every isotropic material here is written in principal form: the principal stretches
+``λ_a`` and logarithmic strains ``e_a = ln λ_a`` go in, principal Kirchhoff stresses ``τ_a``
+come out. This module finds the stretches and the directions.
+
+Two routes:
+
+* :class:`PlaneStrainKinematics` — the elements always pass plane-strain F
+  (``F[..., 2, :2] = F[..., :2, 2] = 0``, ``F_zz = 1``). The in-plane 2×2 block
+  ``[[a, b], [c, d]]`` has a closed-form singular value decomposition without any
+  trigonometric call. Write ``E = (a + d)/2, H = (c − b)/2, K = (a − d)/2, G = (c + b)/2`` and
+  ``Q = √(E² + H²)``, ``R = √(K² + G²)``. Then
+
+  ``F₂ = Q R(ω₂) + R M(ω₁)``, with the rotation ``R(ω₂) = [[c₂, −s₂], [s₂, c₂]]``,
+  ``c₂ = E/Q, s₂ = H/Q``, and the reflection ``M(ω₁) = [[c₁, s₁], [s₁, −c₁]]``,
+  ``c₁ = K/R, s₁ = G/R``,
+
+  so ``λ₁ = Q + R``, ``λ₂ = J/λ₁`` (``J = ad − bc``), ``λ₃ = 1``. ``R(ω₂)`` is the rotation of the
+  polar decomposition; the reflection angle is undefined only when ``λ₁ = λ₂`` (``R = 0``),
+  and every formula that uses it multiplies it by a difference that vanishes there.
+* :class:`GeneralKinematics` — any F: eigen-decomposition of ``b = F Fᵀ`` (``numpy.linalg.eigh``);
+  left directions ``n_a`` are its eigenvectors, right directions ``N_a = Fᵀ n_a / λ_a``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from seatfem.errors import NumericalFailure
+
+#: Index pairs (a, b), a ≠ b, for which the divided differences θ_ab are returned.
+PAIRS = ((0, 1), (1, 2), (0, 2))
+
+
+def is_plane_strain(F: np.ndarray) -> bool:
+    """True when every F of the batch has the plane-strain form (exact zeros and F_zz = 1).
+
+    Parameters
+    ----------
+    F : (..., 3, 3) array
+    """
+    return not (F[..., 2, :2].any() or F[..., :2, 2].any()) and bool((F[..., 2, 2] == 1.0).all())
+
+
+def check_jacobian(J: np.ndarray) -> None:
+    """Raise :class:`NumericalFailure` naming the first point with ``det F ≤ 0`` (or NaN).
+
+    Parameters
+    ----------
+    J : (...) array of det F
+    """
+    if not (J > 0.0).all():
+        index = tuple(int(i) for i in np.argwhere(~(J > 0.0))[0])
+        raise NumericalFailure(f"det F = {float(J[index]):.6g} <= 0 at material point {index}",
+                               element=index[0] if index else None)
+
+
+def expm1_over(d: np.ndarray, p: float) -> np.ndarray:
+    """``(exp(p d) − 1)/d`` accurately for small ``d``, and its limit ``p`` at ``d = 0``.
+
+    It is the building block of the divided differences ``(λ_a^p − λ_b^p)/(ln λ_a − ln λ_b)``.
+
+    >>> float(expm1_over(np.array(0.0), 2.0)), round(float(expm1_over(np.array(1e-12), 2.0)), 9)
+    (2.0, 2.0)
+    """
+    zero = d == 0.0
+    safe = np.where(zero, 1.0, d)
+    return np.where(zero, p, np.expm1(p * safe) / safe)
+
+
+class PlaneStrainKinematics:
+    """Closed-form principal quantities of plane-strain F (see the module docstring).
+
+    Parameters
+    ----------
+    F : (..., 3, 3) array of plane-strain deformation gradients
+
+    Attributes
+    ----------
+    a, b, c, d : (...) in-plane components F_xx, F_xy, F_yx, F_yy
+    E, H, K, G, Q, R : (...) the SVD building blocks
+    lam : tuple (λ₁ (...), λ₂ (...), 1.0)
+    log_lam : tuple (e₁, e₂, 0.0), logarithmic principal strains
+    J, log_J : (...) det F and its logarithm
+    """
+
+    plane = True
+
+    def __init__(self, F: np.ndarray):
+        a, b, c, d = F[..., 0, 0], F[..., 0, 1], F[..., 1, 0], F[..., 1, 1]
+        self.a, self.b, self.c, self.d = a, b, c, d
+        self.E, self.H = 0.5 * (a + d), 0.5 * (c - b)
+        self.K, self.G = 0.5 * (a - d), 0.5 * (c + b)
+        self.Q = np.sqrt(self.E * self.E + self.H * self.H)
+        self.R = np.sqrt(self.K * self.K + self.G * self.G)
+        self.J = a * d - b * c
+        check_jacobian(self.J)
+        lam1 = self.Q + self.R
+        self.log_J = np.log(self.J)
+        e1 = np.log(lam1)
+        self.lam = (lam1, self.J / lam1, 1.0)
+        self.log_lam = (e1, self.log_J - e1, 0.0)
+
+    def directions(self):
+        """Return ``(c1, s1, c2, s2)``: cosines and sines of the reflection and rotation angles.
+
+        At equal in-plane stretches (R = 0) the reflection angle is set to 0.
+        """
+        degenerate = self.R == 0.0
+        R = np.where(degenerate, 1.0, self.R)
+        c1 = np.where(degenerate, 1.0, self.K / R)
+        s1 = self.G / R
+        return c1, s1, self.E / self.Q, self.H / self.Q
+
+
+class GeneralKinematics:
+    """Principal quantities of any F by the eigen-decomposition of ``b = F Fᵀ``.
+
+    Parameters
+    ----------
+    F : (..., 3, 3) array
+
+    Attributes
+    ----------
+    F : (..., 3, 3)
+    n, N : (..., 3, 3) left and right principal directions, column a is direction a
+    lam, log_lam : tuples of three (...) arrays
+    J, log_J : (...) arrays
+    """
+
+    plane = False
+
+    def __init__(self, F: np.ndarray):
+        self.F = F
+        self.J = np.linalg.det(F)
+        check_jacobian(self.J)
+        beta, n = np.linalg.eigh(F @ np.swapaxes(F, -1, -2))
+        lam = np.sqrt(beta)
+        self.n = n
+        self.N = np.swapaxes(F, -1, -2) @ n / lam[..., None, :]
+        self.lam = (lam[..., 0], lam[..., 1], lam[..., 2])
+        log_lam = 0.5 * np.log(beta)
+        self.log_lam = (log_lam[..., 0], log_lam[..., 1], log_lam[..., 2])
+        self.log_J = np.log(self.J)
