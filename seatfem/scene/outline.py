@@ -90,3 +90,25 @@ def body_outline(scene: "PaperScene") -> BodyOutline:
         front_tangent=tangent_point(centre, radius, knee_bottom, -1),
         knee_bottom=knee_bottom,
     )
+
+
+def stadium_polygon(start: np.ndarray, end: np.ndarray, thickness: float, n_cap: int = 16) -> np.ndarray:
+    """A bar with semicircular ends whose tips are ``start`` and ``end`` (each (2,)), as a
+    counter-clockwise polygon (2·n_cap + 2, 2) for drawing."""
+    start, end = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
+    r = thickness / 2
+    e = (end - start) / np.linalg.norm(end - start)
+    heading = np.arctan2(e[1], e[0])
+    front = heading + np.linspace(-np.pi / 2, np.pi / 2, n_cap + 1)
+    rear = heading + np.linspace(np.pi / 2, 3 * np.pi / 2, n_cap + 1)
+    c0, c1 = start + r * e, end - r * e
+    return np.vstack([c1 + r * np.column_stack([np.cos(front), np.sin(front)]),
+                      c0 + r * np.column_stack([np.cos(rear), np.sin(rear)])])
+
+
+def bone_polygons(scene: "PaperScene", n: int = 64) -> dict[str, np.ndarray]:
+    """Counter-clockwise polygons {"it", "femur"} of the two bones, each (k, 2), for drawing."""
+    t = np.linspace(0.0, 2 * np.pi, n, endpoint=False)
+    it = np.asarray(scene.it_centre) + scene.it_radius_m * np.column_stack([np.cos(t), np.sin(t)])
+    femur = stadium_polygon(*scene.femur_axis, scene.femur_thickness_m, n_cap=n // 4)
+    return {"it": it, "femur": femur}
