@@ -35,7 +35,7 @@ class Hyperfoam(Hyperelastic):
 
     >>> foam = Hyperfoam(mu=[4.81e3, 3.6e3], alpha=[19.8, 19.8], beta=[0.0145, 0.0065], density=60.0)
     >>> round(foam.shear_modulus), round(foam.bulk_modulus)
-    (8410, 5761)
+    (8410, 5793)
     """
 
     def __init__(self, mu, alpha, beta, density: float):
