@@ -28,8 +28,9 @@ import scipy.sparse as sp
 
 from seatfem.contact.assembly import pair_dofs, scatter_forces, scatter_matrix
 from seatfem.contact.friction import pair_forces, pair_tangent, return_mapping
+from seatfem.contact.parameters import positive_per_node
 from seatfem.contact.kinematics import segment_pair, vertex_pair
-from seatfem.contact.search import SegmentSearch
+from seatfem.contact.search import SegmentSearch, closest_segment
 from seatfem.contact.state import OPEN, SLIP, STICK, ContactReport, ContactState
 from seatfem.contact.surface import MasterSurface, tributary_lengths
 from seatfem.errors import InputError, check_range
@@ -37,18 +38,6 @@ from seatfem.errors import InputError, check_range
 
 class PenetrationWarning(UserWarning):
     """A slave node went deeper into the master than half its element size."""
-
-
-def _per_node(name: str, value, k: int) -> np.ndarray:
-    """A positive scalar or (k,) array as a (k,) array; InputError naming ``name`` otherwise."""
-    array = np.broadcast_to(np.asarray(value, dtype=float), (k,)).copy() \
-        if np.ndim(value) == 0 or np.shape(value) == (k,) else None
-    if array is None:
-        raise InputError(f"{name}: shape {np.shape(value)} must be a scalar or ({k},)")
-    if not np.all(np.isfinite(array)) or np.any(array <= 0.0):
-        bad = array[~(np.isfinite(array) & (array > 0.0))][0]
-        raise InputError(f"{name} = {bad!r} is not allowed: must be > 0")
-    return array
 
 
 class PenaltyContact:
@@ -73,6 +62,9 @@ class PenaltyContact:
     slave_edges : (s, 2) int, optional
         Slave surface edges for the tributary lengths; without them the slave nodes are ordered
         along their principal direction (right for a flat or gently curved cushion top).
+    tributary : float or (k,) array, optional
+        Tributary lengths ℓ in m given directly (instead of ``slave_edges``), e.g. for a single
+        node; they also serve as the element size of the penetration warning.
     search_distance : float, optional
         Largest gap that is searched, m; default twice the longest slave or master edge.
     reuse_distance : float, optional
@@ -83,7 +75,7 @@ class PenaltyContact:
     """
 
     def __init__(self, slave_nodes, master_edges, reference_points, thickness: float, penalty,
-                 friction: float = 0.5, *, tangential_penalty=None, slave_edges=None,
+                 friction: float = 0.5, *, tangential_penalty=None, slave_edges=None, tributary=None,
                  search_distance: float | None = None, reuse_distance: float | None = None,
                  warn_penetration: bool = True):
         points = np.asarray(reference_points, dtype=float)
@@ -101,10 +93,15 @@ class PenaltyContact:
         self.thickness = check_range("thickness", thickness, 0.0, low_open=True)
         self.friction = check_range("friction", friction, 0.0)
         k = self.slave_nodes.size
-        self.penalty = _per_node("penalty", penalty, k)
+        self.penalty = positive_per_node("penalty", penalty, k)
         self.tangential_penalty = (self.penalty.copy() if tangential_penalty is None
-                                   else _per_node("tangential_penalty", tangential_penalty, k))
-        self.tributary, self.element_size = tributary_lengths(points, self.slave_nodes, slave_edges)
+                                   else positive_per_node("tangential_penalty", tangential_penalty, k))
+        if tributary is None:
+            self.tributary, self.element_size = tributary_lengths(points, self.slave_nodes,
+                                                                  slave_edges)
+        else:
+            self.tributary = positive_per_node("tributary", tributary, k)
+            self.element_size = self.tributary.copy()
         self.k_normal = self.penalty * self.tributary * self.thickness          # N/m
         self.k_tangent = self.tangential_penalty * self.tributary * self.thickness
         self.n_points = points.shape[0]
@@ -160,28 +157,11 @@ class PenaltyContact:
                              float(state.dissipation.sum()))
 
     # -- the work -------------------------------------------------------------------------------
-    def _closest(self, x: np.ndarray):
-        """Nearest candidate segment of each slave node: segment (k,), raw ξ (k,), distance (k,)."""
-        cand = self.search.candidates(x)                     # (k, c), m marks "none"
-        m = self.master_edges.shape[0]
-        valid = cand < m
-        seg = np.where(valid, cand, 0)
-        a, b = x[self.master_edges[seg, 0]], x[self.master_edges[seg, 1]]
-        xs = x[self.slave_nodes][:, None, :]
-        t, d = b - a, xs - a
-        xi = np.einsum("kci,kci->kc", d, t) / np.einsum("kci,kci->kc", t, t)
-        r = d - np.clip(xi, 0.0, 1.0)[..., None] * t
-        dist2 = np.einsum("kci,kci->kc", r, r)
-        own = (self.master_edges[seg] == self.slave_nodes[:, None, None]).any(axis=2)
-        dist2 = np.where(valid & ~own, dist2, np.inf)
-        best = np.argmin(dist2, axis=1)
-        rows = np.arange(cand.shape[0])
-        return seg[rows, best], xi[rows, best], np.sqrt(dist2[rows, best])
-
     def _evaluate(self, x, state, with_tangent, time=None, step=None):
         x = np.asarray(x, dtype=float)
         k = self.slave_nodes.size
-        seg, xi_raw, distance = self._closest(x)
+        seg, xi_raw, distance = closest_segment(x, self.master_edges, self.slave_nodes,
+                                                self.search.candidates(x))
         near = distance <= self.search_distance
         inside = near & (xi_raw >= 0.0) & (xi_raw <= 1.0)
         at_start, at_end = near & (xi_raw < 0.0), near & (xi_raw > 1.0)

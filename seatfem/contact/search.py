@@ -82,3 +82,36 @@ class SegmentSearch:
             width = min(2 * width, m)
         keep = np.any(found < m, axis=0)
         return found[:, keep] if np.any(keep) else found[:, :1]
+
+
+def closest_segment(x: np.ndarray, edges: np.ndarray, slave_nodes: np.ndarray,
+                    candidates: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Nearest of the candidate segments of each slave node (closest-point projection).
+
+    Each candidate is projected on, ``ξ = (x_s − x_1)·t/L²``, the foot clamped to the segment,
+    and the candidate with the nearest foot wins. A segment that has the slave node as an end
+    is skipped.
+
+    Parameters
+    ----------
+    x : (n_points, 2) positions; edges : (m, 2); slave_nodes : (k,);
+    candidates : (k, c) segment indices, ``m`` for none.
+
+    Returns
+    -------
+    segment : (k,) nearest segment; xi : (k,) its *unclamped* ξ (outside [0, 1] where the
+    nearest point is a vertex); distance : (k,) m (``inf`` where no candidate).
+    """
+    m = edges.shape[0]
+    valid = candidates < m
+    seg = np.where(valid, candidates, 0)
+    a, b = x[edges[seg, 0]], x[edges[seg, 1]]
+    t, d = b - a, x[slave_nodes][:, None, :] - a
+    xi = np.einsum("kci,kci->kc", d, t) / np.einsum("kci,kci->kc", t, t)
+    r = d - np.clip(xi, 0.0, 1.0)[..., None] * t
+    dist2 = np.einsum("kci,kci->kc", r, r)
+    own = (edges[seg] == slave_nodes[:, None, None]).any(axis=2)
+    dist2 = np.where(valid & ~own, dist2, np.inf)
+    best = np.argmin(dist2, axis=1)
+    rows = np.arange(candidates.shape[0])
+    return seg[rows, best], xi[rows, best], np.sqrt(dist2[rows, best])

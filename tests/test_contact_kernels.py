@@ -1,0 +1,138 @@
+"""Contact kernel verification problems, and properties of the search and the corners."""
+
+import numpy as np
+import pytest
+
+from seatfem.contact import SLIP, STICK, PenaltyContact
+from seatfem.contact.kinematics import segment_pair, vertex_pair
+from seatfem.verification import contact as problems
+from seatfem.verification.contact import arc_scene, flat_master
+
+
+@pytest.mark.parametrize("problem", problems.PROBLEMS, ids=lambda p: p.__name__)
+def test_verification_problem(problem):
+    record = problem()
+    assert record.passed, record
+
+
+def _fd(fun, q, h=1e-6):
+    """Central-difference Jacobian of fun: (p, 6) -> (p, ...) along the last axis of q."""
+    cols = []
+    for j in range(q.shape[1]):
+        qp, qm = q.copy(), q.copy()
+        qp[:, j] += h
+        qm[:, j] -= h
+        cols.append((fun(qp) - fun(qm)) / (2 * h))
+    return np.stack(cols, axis=-1)
+
+
+@pytest.mark.parametrize("name", ["gap", "xi", "length"])
+def test_segment_kinematics_derivatives(name):
+    q = np.random.default_rng(0).normal(size=(5, 6))
+    kin = segment_pair(q[:, :2], q[:, 2:4], q[:, 4:])
+    value = lambda qq: getattr(segment_pair(qq[:, :2], qq[:, 2:4], qq[:, 4:]), name)  # noqa: E731
+    grad = lambda qq: getattr(segment_pair(qq[:, :2], qq[:, 2:4], qq[:, 4:]),  # noqa: E731
+                              "d_" + name)
+    np.testing.assert_allclose(_fd(value, q), getattr(kin, "d_" + name), atol=1e-8)
+    np.testing.assert_allclose(_fd(grad, q), getattr(kin, "h_" + name), atol=1e-7)
+
+
+def test_vertex_kinematics_derivatives():
+    q = np.random.default_rng(1).normal(size=(4, 6))
+    sign, slot = np.array([1.0, -1.0, 1.0, -1.0]), np.array([1, 2, 2, 1])
+
+    def kin(qq):
+        xv = np.where(slot[:, None] == 1, qq[:, 2:4], qq[:, 4:])
+        return vertex_pair(qq[:, :2], xv, sign, slot)
+
+    _, _, d_gap, h_gap = kin(q)
+    np.testing.assert_allclose(_fd(lambda qq: kin(qq)[0], q), d_gap, atol=1e-8)
+    np.testing.assert_allclose(_fd(lambda qq: kin(qq)[2], q), h_gap, atol=1e-7)
+
+
+def test_force_is_pure_and_state_untouched():
+    contact, points = arc_scene()
+    x = points.copy()
+    x[contact.slave_nodes, 1] += 0.03
+    s0 = contact.initial_state()
+    _, s1 = contact.force(x, 0.0, s0)
+    x[contact.slave_nodes, 0] += 1e-3
+    kept = {name: np.copy(getattr(s1, name)) for name in ("segment", "stick_xi", "slip")}
+    f_a, _ = contact.force(x, 0.0, s1)
+    f_b, _, _ = contact.tangent(x, 0.0, s1)
+    np.testing.assert_array_equal(f_a, f_b)
+    for name, value in kept.items():
+        np.testing.assert_array_equal(getattr(s1, name), value)
+    assert np.all(s0.segment == -1) and np.all(s1.segment[s1.status > 0] >= 0)
+
+
+def test_reused_search_gives_the_same_forces_as_a_fresh_search():
+    contact, points = arc_scene(friction=0.3)
+    fresh, _ = arc_scene(friction=0.3)
+    rng = np.random.default_rng(3)
+    x = points.copy()
+    x[contact.slave_nodes, 1] += 0.02
+    s_reuse = s_fresh = contact.initial_state()
+    for _ in range(60):
+        x[contact.slave_nodes, 0] += 2e-3
+        x += rng.normal(scale=2e-4, size=x.shape)
+        fresh.search._x_at_search = None              # force a new search every call
+        f1, s_reuse = contact.force(x, 0.0, s_reuse)
+        f2, s_fresh = fresh.force(x, 0.0, s_fresh)
+        np.testing.assert_array_equal(f1, f2)
+    assert contact.search.n_searches < 30 < fresh.search.n_searches
+
+
+def test_sliding_round_a_concave_vertex_has_no_force_jump():
+    """A slave kept 1 mm inside a V valley, walked along the arms and round the vertex fan:
+    the force keeps its size ε·1 mm·ℓ·h and turns smoothly with the contact normal."""
+    points = np.array([[1.0, 1.0], [0.0, 0.0], [-1.0, 1.0], [0.0, -0.001]])
+    contact = PenaltyContact([3], [[0, 1], [1, 2]], points, 1.0, 1e6, 0.0, tributary=1.0,
+                             warn_penetration=False)
+    depth, r = 1e-3, np.sqrt(0.5)
+    left = [np.array([-u, u]) + depth * np.array([-r, -r]) for u in np.linspace(0.05, 0.0, 100)]
+    fan = [depth * np.array([np.cos(a), np.sin(a)])
+           for a in np.linspace(-0.75 * np.pi, -0.25 * np.pi, 100)]
+    right = [np.array([u, u]) + depth * np.array([r, -r]) for u in np.linspace(0.0, 0.05, 100)]
+    forces = []
+    for position in left + fan + right:
+        x = points.copy()
+        x[3] = position
+        f, _ = contact.force(x, 0.0, contact.initial_state())
+        forces.append(f[3])
+    forces = np.array(forces)
+    np.testing.assert_allclose(np.linalg.norm(forces, axis=1), 1e6 * depth, rtol=1e-9)
+    turn = np.linalg.norm(np.diff(forces, axis=0), axis=1) / (1e6 * depth)
+    assert turn.max() < 0.02                   # ≤ 1° per step of the 100-step quarter turn
+
+
+def test_stick_then_slip_on_a_flat_master():
+    contact, points = flat_master(friction=0.5)
+    x = points.copy()
+    x[contact.slave_nodes, 1] -= 1e-3
+    _, state = contact.force(x, 0.0, contact.initial_state())
+    F_N = contact.k_normal * 1e-3
+    limit = 0.5 * F_N / contact.k_tangent                      # elastic slip at the Coulomb limit
+    x[contact.slave_nodes, 0] += 0.5 * limit
+    f, s_stick = contact.force(x, 0.0, state)
+    assert np.all(s_stick.status == STICK)
+    np.testing.assert_allclose(-f[contact.slave_nodes, 0], contact.k_tangent * 0.5 * limit)
+    x[contact.slave_nodes, 0] += limit
+    f, s_slip = contact.force(x, 0.0, state)
+    assert np.all(s_slip.status == SLIP)
+    np.testing.assert_allclose(-f[contact.slave_nodes, 0], 0.5 * F_N)
+    np.testing.assert_allclose(s_slip.slip, 0.5 * limit, rtol=1e-12)
+
+
+def test_stick_point_is_carried_across_segments():
+    """A node stuck at a shear near the limit keeps its force when it moves onto the next segment."""
+    contact, points = flat_master(n_master=3, n_slave=2, friction=0.5)  # two 1 m segments
+    x = points.copy()
+    x[contact.slave_nodes, 1] -= 1e-2                          # elastic slip limit 5 mm
+    x[contact.slave_nodes, 0] = [-0.001, 0.4]
+    _, state = contact.force(x, 0.0, contact.initial_state())
+    x[contact.slave_nodes, 0] += 2e-3                          # node 0 crosses x = 0
+    f, trial = contact.force(x, 0.0, state)
+    assert trial.segment[0] != state.segment[0]
+    assert np.all(trial.status == STICK)
+    np.testing.assert_allclose(-f[contact.slave_nodes, 0], contact.k_tangent * 2e-3, rtol=1e-9)
