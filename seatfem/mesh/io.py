@@ -3,8 +3,9 @@
 Each file format keeps the names of parts and sets in its own native way:
 
 * ``.msh`` (gmsh 2.2 ASCII) uses *physical groups*: each part is a 2D physical group, each side
-  set a 1D group of line elements, each node set a 0D group of point elements; gmsh itself opens
-  the file and shows the groups by name.
+  set a 1D group of line elements, each node set a 0D group of point elements named
+  ``node_set:<name>`` (a node set often shares its name with a side set, and physical names must
+  differ); gmsh itself opens the file and shows the groups by name.
 * ``.vtu`` (VTK XML) has no named groups, so every name becomes an integer mask array:
   cell data ``part:<name>`` and ``side_set:<name>`` (side sets are stored as extra ``line`` cells)
   and point data ``node_set:<name>``; ParaView shows them as ordinary fields.
@@ -70,7 +71,7 @@ def _to_gmsh_meshio(mesh: Mesh):
 
     groups = [(b.part, 2, cell_kind(b.cell_type).meshio_name, b.cells) for b in mesh.blocks]
     groups += [(k, 1, "line", v) for k, v in mesh.side_sets.items()]
-    groups += [(k, 0, "vertex", v[:, None]) for k, v in mesh.node_sets.items()]
+    groups += [(_NODE + k, 0, "vertex", v[:, None]) for k, v in mesh.node_sets.items()]
     tags = [np.full(len(c), g + 1, dtype=np.int32) for g, (_, _, _, c) in enumerate(groups)]
     field_data = {name: np.array([g + 1, dim]) for g, (name, dim, _, _) in enumerate(groups)}
     return meshio.Mesh(_points3(mesh), [(t, c) for _, _, t, c in groups],
@@ -91,7 +92,7 @@ def _from_gmsh_meshio(m) -> Mesh:
             elif dim == 1:
                 side_sets.setdefault(name, []).append(chosen)
             else:
-                node_sets.setdefault(name, []).append(chosen.ravel())
+                node_sets.setdefault(name[len(_NODE):], []).append(chosen.ravel())
     return Mesh(np.asarray(m.points)[:, :2], blocks,
                 {k: np.concatenate(v) for k, v in node_sets.items()},
                 {k: np.concatenate(v) for k, v in side_sets.items()})

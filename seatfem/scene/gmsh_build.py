@@ -117,6 +117,26 @@ def add_size_field(scene, roles: dict[str, list[int]], mesh_size: float) -> None
     field.setAsBackgroundMesh(smallest)
 
 
+def _session():
+    """Open gmsh quietly (no terminal output, one thread); the caller must ``gmsh.finalize()``."""
+    import gmsh
+    gmsh.initialize(readConfigFiles=False)
+    gmsh.option.setNumber("General.Terminal", 0)
+    gmsh.option.setNumber("General.NumThreads", 1)
+
+
+def geometry_areas(scene) -> dict[str, float]:
+    """Areas {"cushion", "muscle"} in m² of the OCC surfaces (gmsh mass properties), unmeshed."""
+    import gmsh
+    _session()
+    try:
+        gmsh.model.add("seat_scene_geometry")
+        roles = add_geometry(scene)
+        return {part: float(gmsh.model.occ.getMass(2, roles[part][0])) for part in ("cushion", "muscle")}
+    finally:
+        gmsh.finalize()
+
+
 def build_mesh(scene, mesh_size: float | None = None, element: str = "quad", order: int = 1) -> Mesh:
     """Mesh ``scene`` and return a validated :class:`~seatfem.mesh.Mesh`.
 
@@ -143,10 +163,8 @@ def build_mesh(scene, mesh_size: float | None = None, element: str = "quad", ord
         raise InputError(f"element = {element!r} is not allowed: must be 'quad' or 'tri'")
     if order not in (1, 2):
         raise InputError(f"order = {order!r} is not allowed: must be 1 or 2")
-    gmsh.initialize(readConfigFiles=False)
+    _session()
     try:
-        gmsh.option.setNumber("General.Terminal", 0)
-        gmsh.option.setNumber("General.NumThreads", 1)
         gmsh.model.add("seat_scene")
         roles = add_geometry(scene)
         add_size_field(scene, roles, h)

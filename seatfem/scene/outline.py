@@ -112,3 +112,25 @@ def bone_polygons(scene: "PaperScene", n: int = 64) -> dict[str, np.ndarray]:
     it = np.asarray(scene.it_centre) + scene.it_radius_m * np.column_stack([np.cos(t), np.sin(t)])
     femur = stadium_polygon(*scene.femur_axis, scene.femur_thickness_m, n_cap=n // 4)
     return {"it": it, "femur": femur}
+
+
+def exact_areas(scene: "PaperScene") -> dict[str, float]:
+    """Exact areas {"cushion", "muscle"} in m², from the geometry alone.
+
+    Muscle = outline − IT − femur, where the outline is the polygon (knee top, rear top, T_r, T_f,
+    knee bottom) plus the circular segment cut off by the chord T_r T_f, R²(θ − sin θ)/2 with θ the
+    arc's angle; the femur bar of length L and thickness t has area t(L − t) + πt²/4.
+    """
+    o = body_outline(scene)
+    poly = np.array([o.knee_top, o.rear_top, o.rear_tangent, o.front_tangent, o.knee_bottom])
+    x, y = poly[:, 0], poly[:, 1]
+    polygon = 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
+    a, b = o.rear_tangent - o.buttock_centre, o.front_tangent - o.buttock_centre
+    theta = float(np.arccos(np.dot(a, b) / (np.linalg.norm(a) * np.linalg.norm(b))))
+    segment = 0.5 * o.buttock_radius**2 * (theta - np.sin(theta))
+    (x0, y0), (x1, y1) = scene.femur_axis
+    length, t = float(np.hypot(x1 - x0, y1 - y0)), scene.femur_thickness_m
+    femur = t * (length - t) + np.pi * t**2 / 4
+    it = np.pi * scene.it_radius_m**2
+    return {"cushion": scene.cushion_length_m * scene.cushion_thickness_m,
+            "muscle": float(polygon + segment - it - femur)}
