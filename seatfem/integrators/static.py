@@ -88,6 +88,7 @@ class Static:
         self.cutback = check_range("cutback", cutback, 0.0, 1.0, low_open=True, high_open=True)
         self.max_cutbacks = int(max_cutbacks)
         self.newton_options = {"max_iterations": 15, **newton_options}
+        self._last = None       # (q, f_int, K) of the last converged increment, for the predictor
 
     def _describe(self, dofs: np.ndarray) -> str:
         name = getattr(self.system, "describe_dof", lambda d: f"dof {d}")
@@ -109,7 +110,7 @@ class Static:
         nominal = (t_end - t0) / self.steps
         t, dt, easy, failures = t0, nominal, 0, 0
         history: list[Increment] = []
-        first = True
+        first, self._last = True, None
         while t < t_end - 1e-12 * nominal:
             dt = min(dt, t_end - t)
             t_new = t + dt if t_end - (t + dt) > 1e-12 * nominal else t_end
@@ -155,8 +156,11 @@ class Static:
         if free.size == 0:
             raise InputError("Dirichlet conditions prescribe every dof: nothing to solve")
         f_ext = sys.external_force(q, t_new)
-        f_int, K, _, _ = sys.tangent(q, zero_v, dt, state)
-        K = K.tocsr()
+        if self._last is not None and self._last[0] is q:   # tangent of the converged state
+            f_int, K = self._last[1], self._last[2]
+        else:
+            f_int, K, _, _ = sys.tangent(q, zero_v, dt, state)
+            K = K.tocsr()
         dq_p = prescribed.u - q[p]
         rhs = -(f_int - f_ext)[free] - K[free][:, p] @ dq_p
         q_pred = q.copy()
@@ -168,8 +172,8 @@ class Static:
             x = q_pred.copy()
             x[free] = x_free
             fi, Kx, _, st = sys.tangent(x, zero_v, dt, state)
-            trial["state"] = st
             Kx = Kx.tocsr()
+            trial.update(state=st, f_int=fi, K=Kx)
             r = fi - sys.external_force(x, t_new)
             return r[free], Kx[free][:, free]
 
@@ -183,4 +187,6 @@ class Static:
         q_new[free] = result.x
         record = Increment(t, t_new, result.converged, result.iterations,
                            list(result.residual_norms), result.reason)
+        if result.converged:
+            self._last = (q_new, trial["f_int"], trial["K"])
         return q_new, trial.get("state"), record

@@ -24,8 +24,9 @@ from seatfem.elements import Element, Quad4R
 from seatfem.errors import check_range
 from seatfem.model.bulk_viscosity import BulkViscosity
 from seatfem.model.hourglass import HourglassControl
-from seatfem.model.kinematics import (check_orientation, det2, in_plane_deformation_gradient,
-                                      inv2, plane_strain, reference_geometry)
+from seatfem.model.kinematics import (check_orientation, det2, gradient_operator,
+                                      in_plane_deformation_gradient, inv2, plane_strain,
+                                      reference_geometry)
 from seatfem.model.scatter import Scatter
 from seatfem.model.time_step import (eigenvalue_time_steps, quad_time_steps,
                                      triangle_time_steps, viscous_reduction)
@@ -94,6 +95,7 @@ class Body:
         geometry = reference_geometry(self.reference, element.shape_gradients(rule[0]), rule[1],
                                       self.thickness, first_element=self.first_element, part=part)
         self.gradients, self.volumes = geometry.gradients, geometry.volumes
+        self._operator = None                                             # B, built on first use
         self.scatter = Scatter(self.cells, self.n_points)
         self.density = float(material.density)
         self.element_mass = self._hrz_mass()                              # (n_el, n_en)
@@ -130,7 +132,7 @@ class Body:
         if self.element.cell_type == "quad4":                        # corners too (Quad4R)
             x = self.reference + u_cells
             corner = np.cross(np.roll(x, -1, axis=1) - x, np.roll(x, 1, axis=1) - x)
-            check_orientation(corner, self.first_element, self.part)
+            check_orientation(corner, self.first_element, self.part, "corner area")
         return F2, J
 
     def _lengths(self, x: np.ndarray) -> np.ndarray:
@@ -207,9 +209,11 @@ class Body:
         F = plane_strain(F2)
         P, A, mat_state = self.material.stress_and_tangent(F, state.material, dt)
         fe, Ce, trial = self._forces(u, v, F, F2, J, P, mat_state, with_damping=True)
-        n = 2 * self.element.n_nodes
-        Ke = np.einsum("eqaJ,eqiJkL,eqbL,eq->eaibk", self.gradients, A[..., :2, :2, :2, :2],
-                       self.gradients, self.volumes, optimize=True).reshape(-1, n, n)
+        if self._operator is None:
+            self._operator = gradient_operator(self.gradients)
+        B = self._operator
+        A4 = A[..., :2, :2, :2, :2].reshape(A.shape[:-4] + (4, 4)) * self.volumes[..., None, None]
+        Ke = np.einsum("eqmi,eqmj->eij", B, A4 @ B)                        # Σ_q dV Bᵀ A B
         if self.hourglass is not None and self.hourglass.form == "stiffness":
             Ke = Ke + self.hourglass.matrix()
         C = None if Ce is None else self.scatter.matrix(Ce)

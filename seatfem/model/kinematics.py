@@ -85,6 +85,20 @@ def in_plane_deformation_gradient(gradients: np.ndarray, u_cells: np.ndarray) ->
     return F
 
 
+def gradient_operator(gradients: np.ndarray) -> np.ndarray:
+    """``B`` with ``vec(∇₀u) = B u_e``: ``(n_el, n_qp, n_en, 2)`` → ``(n_el, n_qp, 4, 2 n_en)``.
+
+    Rows are ``2 i + J`` (the flattened in-plane ``∂u_i/∂X_J``), columns ``2 b + k``:
+    ``B[2i + J, 2b + k] = δ_ik ∂N_b/∂X_J``. It turns the tangent into one batched product,
+    ``K_e = Σ_q dV Bᵀ A B`` with ``A`` flattened to ``(4, 4)``.
+    """
+    n_el, n_qp, n_en, _ = gradients.shape
+    B = np.zeros((n_el, n_qp, 4, 2 * n_en))
+    B[..., 0, 0::2], B[..., 1, 0::2] = gradients[..., 0], gradients[..., 1]
+    B[..., 2, 1::2], B[..., 3, 1::2] = gradients[..., 0], gradients[..., 1]
+    return B
+
+
 def plane_strain(F2: np.ndarray) -> np.ndarray:
     """Embed an in-plane block ``(..., 2, 2)`` into a 3 × 3 tensor with ``F_zz = 1``."""
     F = np.zeros(F2.shape[:-2] + (3, 3))
@@ -93,10 +107,11 @@ def plane_strain(F2: np.ndarray) -> np.ndarray:
     return F
 
 
-def check_orientation(J: np.ndarray, first_element: int, part: str) -> None:
-    """Raise :class:`NumericalFailure` at the first element with ``det ≤ 0`` in ``J (n_el, k)``."""
+def check_orientation(J: np.ndarray, first_element: int, part: str, what: str = "det F") -> None:
+    """Raise :class:`NumericalFailure` at the first element with a value ``≤ 0`` in ``J (n_el, k)``
+    (``what`` names the quantity in the message)."""
     bad = np.flatnonzero(~(J > 0.0).all(axis=1))
     if bad.size:
         e = int(bad[0])
-        raise NumericalFailure(f"inverted element in part {part!r} (det F = {J[e].min():.3g}; "
+        raise NumericalFailure(f"inverted element in part {part!r} ({what} = {J[e].min():.3g}; "
                                f"{bad.size} elements inverted)", element=first_element + e)
