@@ -1,0 +1,116 @@
+"""seatfem's static solver against FElupe on the same plane-strain foam block.
+
+The problem, identical in both codes: a 0.5 m × 0.08 m block of SAF 6060 hyperfoam (elastic
+part only: μ = (4.81, 3.6) kPa, α = 19.8, β = (0.0145, 0.0065); FElupe calls the model
+``storakers``), meshed with the same structured Quad4 grid (100 × 16 and 200 × 32, 2 × 2 Gauss),
+between frictionless platens: the bottom is held in y (one corner node also in x), the top is
+pushed down by 40 % of the height in 10 equal steps, free to slide in x. Each step is solved
+by Newton's method to a relative residual of 1e-8 (seatfem: force norm relative to the
+reaction scale; FElupe: its default, the free-dof residual norm over the reaction norm below
+√eps ≈ 1.5e-8).
+
+Printed: both wall times (median of the repeats, in one run), their ratio, the top reaction
+force of each code after every step and their largest relative difference; the last line is
+one JSON object. FElupe (with its ``tensortrax`` autodiff backend) is needed only here.
+
+Run: ``python bench/static_vs_felupe.py [--repeats 3] [--meshes 100x16,200x32]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+from seatfem.elements import Quad4
+from seatfem.integrators.static import Static
+from seatfem.materials.hyperfoam import Hyperfoam
+from seatfem.mesh import rectangle
+from seatfem.model import Dirichlet, Model, Ramp
+from seatfem.model.body import Body
+
+WIDTH, HEIGHT, STRAIN, STEPS = 0.5, 0.08, 0.4, 10
+MU, ALPHA, BETA = (4.81e3, 3.6e3), (19.8, 19.8), (0.0145, 0.0065)
+
+
+def seatfem_block(nx: int, ny: int) -> np.ndarray:
+    """Top reaction force (N, per m depth, compression negative) after each step: (STEPS,)."""
+    mesh = rectangle(WIDTH, HEIGHT, nx, ny, cell_type="quad4")
+    foam = Hyperfoam(mu=MU, alpha=ALPHA, beta=BETA, density=60.0)
+    body = Body(mesh, "block", Quad4(), foam)
+    bottom, top = mesh.node_sets["bottom"], mesh.node_sets["top"]
+    corner = bottom[np.argmin(mesh.points[bottom, 0])]
+    model = Model(mesh, [body], gravity=(0.0, 0.0), dirichlet=[
+        Dirichlet(bottom, 1), Dirichlet([corner], 0),
+        Dirichlet(top, 1, Ramp(0.0, 1.0, -STRAIN * HEIGHT))])
+    top_dofs = 2 * np.searchsorted(model.dofs.free_nodes, top) + 1
+    forces = []
+    Static(model, STEPS, force_tol=1e-8).solve(
+        1.0, on_increment=lambda t, q, s, r: forces.append(r[top_dofs].sum()))
+    return np.array(forces)
+
+
+def felupe_block(nx: int, ny: int) -> np.ndarray:
+    """The same problem in FElupe: top reaction force after each step, (STEPS,)."""
+    import felupe as fem
+    import felupe.constitution.tensortrax as mat
+
+    mesh = fem.Rectangle(a=(0.0, 0.0), b=(WIDTH, HEIGHT), n=(nx + 1, ny + 1))
+    field = fem.FieldContainer([fem.FieldPlaneStrain(fem.RegionQuad(mesh), dim=2)])
+    x, y = mesh.points.T
+    bounds = {"bottom": fem.Boundary(field[0], fy=0.0, skip=(1, 0)),
+              "corner": fem.Boundary(field[0], mask=(x == 0.0) & (y == 0.0), skip=(0, 1)),
+              "move": fem.Boundary(field[0], fy=HEIGHT, skip=(1, 0))}
+    foam = mat.Hyperelastic(mat.models.hyperelastic.storakers, mu=list(MU), alpha=list(ALPHA),
+                            beta=list(BETA))
+    solid = fem.SolidBody(foam, field)
+    top = np.isclose(y, HEIGHT)
+    forces = []
+    for move in np.linspace(0.0, -STRAIN * HEIGHT, STEPS + 1)[1:]:
+        bounds["move"].update(move)
+        dof0, dof1 = fem.dof.partition(field, bounds)
+        ext0 = fem.dof.apply(field, bounds, dof0)
+        res = fem.newtonraphson(items=[solid], dof1=dof1, dof0=dof0, ext0=ext0, verbose=0)
+        forces.append(res.fun.reshape(-1, 2)[top, 1].sum())
+    return np.array(forces)
+
+
+def timed(fun, *args, repeats: int):
+    """Median wall time (s) over ``repeats`` calls and the result of the last one."""
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        out = fun(*args)
+        times.append(time.perf_counter() - start)
+    return float(np.median(times)), out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--meshes", default="100x16,200x32")
+    args = parser.parse_args()
+    figures = {}
+    for spec in args.meshes.split(","):
+        nx, ny = (int(n) for n in spec.split("x"))
+        felupe_block(4, 2), seatfem_block(4, 2)                     # warm-up (imports, caches)
+        t_seat, f_seat = timed(seatfem_block, nx, ny, repeats=args.repeats)
+        t_fe, f_fe = timed(felupe_block, nx, ny, repeats=args.repeats)
+        rel = float(np.max(np.abs(f_seat - f_fe) / np.abs(f_fe)))
+        print(f"mesh {spec} Quad4 ({nx * ny} elements), {STEPS} steps to {STRAIN:.0%} compression")
+        print(f"  seatfem {t_seat:8.3f} s   FElupe {t_fe:8.3f} s   FElupe/seatfem = "
+              f"{t_fe / t_seat:5.2f}")
+        print(f"  top reaction after the last step: seatfem {f_seat[-1]:.10g} N, "
+              f"FElupe {f_fe[-1]:.10g} N; max relative difference over steps {rel:.2e}")
+        figures[f"{spec}_seatfem_s"] = t_seat
+        figures[f"{spec}_felupe_s"] = t_fe
+        figures[f"{spec}_speedup"] = t_fe / t_seat
+        figures[f"{spec}_reaction_N"] = float(f_seat[-1])
+        figures[f"{spec}_reaction_rel_diff"] = rel
+    print(json.dumps(figures))
+
+
+if __name__ == "__main__":
+    main()
