@@ -136,3 +136,12 @@ def test_stick_point_is_carried_across_segments():
     assert trial.segment[0] != state.segment[0]
     assert np.all(trial.status == STICK)
     np.testing.assert_allclose(-f[contact.slave_nodes, 0], contact.k_tangent * 2e-3, rtol=1e-9)
+
+
+def test_frictionless_new_contact_tangent_has_no_stick_stiffness():
+    """μ = 0 at a fresh contact: the tangent is the derivative of the frictionless force."""
+    contact, points = flat_master(friction=0.0)
+    x = points.copy()
+    x[contact.slave_nodes, 1] -= 1e-3
+    x += np.random.default_rng(5).normal(scale=1e-5, size=x.shape)
+    assert problems.fd_tangent_error(contact, x, contact.initial_state()) < 1e-6

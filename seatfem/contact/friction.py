@@ -57,7 +57,7 @@ def return_mapping(normal_force: np.ndarray, xi: np.ndarray, stick_xi: np.ndarra
     """
     trial = -k_tangent * (xi - stick_xi) * length
     limit = friction * normal_force
-    slipping = np.abs(trial) > limit
+    slipping = np.abs(trial) >= limit      # so that μ = 0 is frictionless from the start
     force = np.where(slipping, np.sign(trial) * limit, trial)
     slip_increment = np.where(slipping, (np.abs(trial) - limit) / k_tangent, 0.0)
     new_stick = xi + force / (k_tangent * length)
