@@ -71,11 +71,11 @@ def add_geometry(scene) -> dict[str, list[int]]:
     cushion = occ.addPlaneSurface([occ.addCurveLoop([bottom, front, top, rear])])
 
     knee_top, rear_top, rear_tan = _point(o.knee_top), _point(o.rear_top), _point(o.rear_tangent)
-    lowest, front_tan, knee_bottom = _point(o.lowest), _point(o.front_tangent), _point(o.knee_bottom)
+    middle, front_tan, knee_bottom = _point(o.arc_middle), _point(o.front_tangent), _point(o.knee_bottom)
     centre = _point(o.buttock_centre)
     cut, rear_line = _polyline([knee_top, rear_top, rear_tan])
-    skin = [rear_line, occ.addCircleArc(rear_tan, centre, lowest),
-            occ.addCircleArc(lowest, centre, front_tan)] + _polyline([front_tan, knee_bottom, knee_top])
+    skin = [rear_line, occ.addCircleArc(rear_tan, centre, middle),
+            occ.addCircleArc(middle, centre, front_tan)] + _polyline([front_tan, knee_bottom, knee_top])
     it = [occ.addCircle(*scene.it_centre, 0.0, scene.it_radius_m)]
     femur = _stadium(*(np.asarray(p) for p in scene.femur_axis), scene.femur_thickness_m)
     loops = [occ.addCurveLoop([cut] + skin), occ.addCurveLoop(it), occ.addCurveLoop(femur)]
@@ -176,7 +176,11 @@ def build_mesh(scene, mesh_size: float | None = None, element: str = "quad", ord
         gmsh.model.mesh.generate(2)
         if order == 2:
             gmsh.model.mesh.setOrder(2)
-        mesh = from_gmsh()
+        try:
+            mesh = from_gmsh()
+        except InputError as error:
+            raise InputError(f"mesh_size = {h!r} is not allowed with element='{element}': recombination "
+                             f"left mixed cells ({error}); use a smaller mesh_size or element='tri'") from None
     finally:
         gmsh.finalize()
     return mesh.validate()

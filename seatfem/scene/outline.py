@@ -62,13 +62,23 @@ class BodyOutline:
         return np.where(x < self.rear_tangent[0], rear,
                         np.where(x > self.front_tangent[0], thigh, yc - on_arc))
 
+    def _arc_angles(self) -> tuple[float, float]:
+        """Polar angles (rad) of T_r and T_f about the buttock centre, increasing along the arc."""
+        a0 = float(np.arctan2(*(self.rear_tangent - self.buttock_centre)[::-1]))
+        a1 = float(np.arctan2(*(self.front_tangent - self.buttock_centre)[::-1]))
+        return a0, a1 + 2 * np.pi if a1 < a0 else a1
+
+    @property
+    def arc_middle(self) -> np.ndarray:
+        """Point (2,) halfway along the buttock arc; the mesher splits the arc there (OCC arcs
+        must span less than 180°, and two equal halves never make a curve too short to mesh)."""
+        a = 0.5 * sum(self._arc_angles())
+        return self.buttock_centre + self.buttock_radius * np.array([np.cos(a), np.sin(a)])
+
     def polygon(self, n_arc: int = 64) -> np.ndarray:
         """The closed outline sampled as a polygon (n, 2), counter-clockwise, for drawing."""
         xc, yc = self.buttock_centre
-        a0 = np.arctan2(*(self.rear_tangent - self.buttock_centre)[::-1])
-        a1 = np.arctan2(*(self.front_tangent - self.buttock_centre)[::-1])
-        a1 = a1 + 2 * np.pi if a1 < a0 else a1
-        t = np.linspace(a0, a1, n_arc)
+        t = np.linspace(*self._arc_angles(), n_arc)
         arc = np.column_stack([xc + self.buttock_radius * np.cos(t), yc + self.buttock_radius * np.sin(t)])
         return np.vstack([self.knee_top, self.rear_top, arc, self.knee_bottom])
 

@@ -19,9 +19,9 @@ _NON_NEGATIVE = ("gap_m", "it_mass_kg", "femur_mass_kg", "gravity_m_s2", "fricti
                  "base_amplitude_m", "femur_axis_height_m")
 
 
-def check_mesh_size(scene: "PaperScene", mesh_size: float) -> float:
+def check_mesh_size(scene: "PaperScene", mesh_size: float, name: str = "mesh_size") -> float:
     """``mesh_size`` as float, in (0, cushion thickness]; a coarser mesh cannot resolve the cushion."""
-    return check_range("mesh_size", mesh_size, 0.0, scene.cushion_thickness_m, low_open=True)
+    return check_range(name, mesh_size, 0.0, scene.cushion_thickness_m, low_open=True)
 
 
 def _check_geometry(s: "PaperScene") -> None:
@@ -55,7 +55,7 @@ def _check_geometry(s: "PaperScene") -> None:
     high = float(np.min(room)) - s.femur_thickness_m / 2
     check_range("femur_axis_height_m", s.femur_axis_height_m, s.femur_thickness_m / 2, high,
                 low_open=True, high_open=True)
-    check_mesh_size(s, s.mesh_size_m)
+    check_mesh_size(s, s.mesh_size_m, "mesh_size_m")
     lo, hi = s.cushion_start_x_m, s.cushion_start_x_m + s.cushion_length_m
     for name in ("sensor_a_offset_m", "sensor_b_offset_m", "sensor_c_offset_m"):
         check_range(name, getattr(s, name), lo - s.it_centre[0], hi - s.it_centre[0])
