@@ -19,6 +19,7 @@ from typing import Any, Sequence
 import numpy as np
 import scipy.sparse as sp
 
+from seatfem.contact.stiffness import penalty_time_step
 from seatfem.errors import InputError
 from seatfem.integrators.system import Prescribed
 from seatfem.model.boundary import Dirichlet, NodalLoad, RigidDirichlet, RigidLoad
@@ -208,19 +209,18 @@ class Model:
         return Prescribed(rev_unique, u[keep], v[keep], acc[keep])
 
     def stable_time_step(self, q, state) -> float:
-        """min over elements of Δt_e, lowered by the contact penalty (DESIGN: ω² ≈ ω_e² + k/m)."""
+        """min over elements of Δt_e, lowered by each contact's penalty springs.
+
+        See :func:`seatfem.contact.stiffness.penalty_time_step`; the master mass is taken as the
+        mean lumped mass of the contact's master nodes.
+        """
         u = self.dofs.nodal(q)
-        dt_e = min(body.stable_time_step(u, s) for body, s in zip(self.bodies, state.bodies))
-        omega2 = (2.0 / dt_e) ** 2
+        dt = min(body.stable_time_step(u, s) for body, s in zip(self.bodies, state.bodies))
         for contact in self.contacts:
-            k = contact.nodal_stiffness()
-            m_slave = self.nodal_mass[contact.slave_nodes]
-            master_nodes = np.unique(np.asarray(contact.master_edges))
-            m_master = float(np.mean(self.nodal_mass[master_nodes]))
-            with np.errstate(divide="ignore"):
-                omega2_c = np.max(k * (1.0 / m_slave + 1.0 / m_master)) if k.size else 0.0
-            omega2 += omega2_c
-        return float(2.0 / np.sqrt(omega2))
+            master = np.unique(np.asarray(contact.master_edges))
+            dt = penalty_time_step(dt, contact.nodal_stiffness(), self.nodal_mass[contact.slave_nodes],
+                                   float(np.mean(self.nodal_mass[master])))
+        return dt
 
     # -- reporting ----------------------------------------------------------------------
     def describe_dof(self, dof: int) -> str:
