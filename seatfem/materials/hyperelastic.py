@@ -12,6 +12,7 @@ from abc import abstractmethod
 import numpy as np
 
 from seatfem.materials.base import Material
+from seatfem.materials.blocks import blockwise
 from seatfem.materials.kinematics import PAIRS, GeneralKinematics, PlaneStrainKinematics, is_plane_strain
 from seatfem.materials.principal import (PrincipalResponse, dilatational_modulus, general_stress,
                                          general_tangent, plane_strain_stress, plane_strain_tangent)
@@ -59,14 +60,20 @@ class Hyperelastic(Material):
         return self.principal_response(kin.lam, kin.log_lam, kin.J, kin.log_J, pairs=pairs,
                                        tangent=tangent)
 
-    def first_piola_kirchhoff(self, F, state=None, dt=0.0):
+    def _stress_kernel(self, F, state, dt):
         kin = kinematics(F)
         return stress_from_response(kin, self.response(kin)), None
 
-    def stress_and_tangent(self, F, state=None, dt=0.0):
+    def _tangent_kernel(self, F, state, dt):
         kin = kinematics(F)
         r = self.response(kin, tangent=True)
         return stress_from_response(kin, r), tangent_from_response(kin, r), None
+
+    def first_piola_kirchhoff(self, F, state=None, dt=0.0):
+        return blockwise(self._stress_kernel, F, None, dt)
+
+    def stress_and_tangent(self, F, state=None, dt=0.0):
+        return blockwise(self._tangent_kernel, F, None, dt)
 
     def dilatational_modulus(self, F, state=None):
         kin = kinematics(F)

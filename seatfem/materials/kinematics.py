@@ -52,8 +52,15 @@ def check_jacobian(J: np.ndarray) -> None:
     """
     if not (J > 0.0).all():
         index = tuple(int(i) for i in np.argwhere(~(J > 0.0))[0])
-        raise NumericalFailure(f"det F = {float(J[index]):.6g} <= 0 at material point {index}",
-                               element=index[0] if index else None)
+        raise inverted_point(float(J[index]), index)
+
+
+def inverted_point(J: float, index: tuple[int, ...]) -> NumericalFailure:
+    """The error for ``det F = J ≤ 0`` at material point ``index`` (its first entry is the element)."""
+    error = NumericalFailure(f"det F = {J:.6g} <= 0 at material point {index}",
+                             element=index[0] if index else None)
+    error.point, error.jacobian = index, J
+    return error
 
 
 def expm1_over(d: np.ndarray, p: float) -> np.ndarray:

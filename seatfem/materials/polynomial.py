@@ -14,6 +14,8 @@ Small strain: ``μ0 = 2(C10 + C01)``, ``K0 = 2/D1``.
 
 from __future__ import annotations
 
+import numpy as np
+
 from seatfem.errors import check_range
 from seatfem.materials.hyperelastic import Hyperelastic
 from seatfem.materials.kinematics import PAIRS
@@ -49,20 +51,21 @@ class Polynomial(Hyperelastic):
         """``(U, J U', J (U' + J U''))`` of the volumetric energy U(J)."""
         k1, k2 = self._kappa
         x = J - 1.0
-        U = k1 * x**2 + k2 * x**4
-        dU = 2.0 * k1 * x + 4.0 * k2 * x**3
-        d2U = 2.0 * k1 + 12.0 * k2 * x**2
+        x2 = x * x
+        U, dU, d2U = k1 * x2, 2.0 * k1 * x, 2.0 * k1
+        if k2:
+            U, dU, d2U = U + k2 * x2 * x2, dU + 4.0 * k2 * x2 * x, d2U + 12.0 * k2 * x2
         return U, J * dU, J * (dU + J * d2U)
 
-    def _invariants(self, lam, J):
-        scale = J ** (-2.0 / 3.0)
+    def _invariants(self, lam, log_J):
+        scale = np.exp((-2.0 / 3.0) * log_J)
         bb = tuple(scale * x * x for x in lam)
         I1 = bb[0] + bb[1] + bb[2]
         I2 = bb[0] * bb[1] + bb[1] * bb[2] + bb[0] * bb[2]
         return scale, bb, I1, I2
 
     def principal_response(self, lam, log_lam, J, log_J, *, pairs=PAIRS, tangent=False):
-        scale, bb, I1, I2 = self._invariants(lam, J)
+        scale, bb, I1, I2 = self._invariants(lam, log_J)
         x, y = I1 - 3.0, I2 - 3.0
         W1 = self.C10 + 2.0 * self.C20 * x + self.C11 * y
         W2 = self.C01 + self.C11 * x + 2.0 * self.C02 * y
@@ -91,7 +94,7 @@ class Polynomial(Hyperelastic):
         return PrincipalResponse(tau, theta, dtau)
 
     def principal_energy(self, lam, log_lam, J, log_J):
-        _, _, I1, I2 = self._invariants(lam, J)
+        _, _, I1, I2 = self._invariants(lam, log_J)
         x, y = I1 - 3.0, I2 - 3.0
         U, _, _ = self._volumetric(J)
         return (self.C10 * x + self.C01 * y + self.C20 * x * x + self.C11 * x * y + self.C02 * y * y + U)

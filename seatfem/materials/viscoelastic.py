@@ -28,48 +28,89 @@ import numpy as np
 
 from seatfem.errors import InputError, check_range
 from seatfem.materials.base import Material
+from seatfem.materials.blocks import blockwise
 from seatfem.materials.hyperelastic import Hyperelastic, kinematics, stress_from_response, tangent_from_response
 from seatfem.materials.principal import PrincipalResponse, dilatational_modulus
 
 
+#: Voigt order of the symmetric tensors kept in the state
+VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
+
+
+def to_voigt(S: np.ndarray) -> np.ndarray:
+    """Symmetric (..., 3, 3) → (..., 6) in the order xx, yy, zz, yz, xz, xy."""
+    return np.stack([S[..., i, j] for i, j in VOIGT], axis=-1)
+
+
+def from_voigt(v: np.ndarray) -> np.ndarray:
+    """(..., 6) → symmetric (..., 3, 3)."""
+    S = np.empty(v.shape[:-1] + (3, 3))
+    for k, (i, j) in enumerate(VOIGT):
+        S[..., i, j] = S[..., j, i] = v[..., k]
+    return S
+
+
 @dataclass(frozen=True)
 class ViscoelasticState:
-    """History of a Prony material point.
+    """History of a Prony material point; symmetric tensors in Voigt order (xx, yy, zz, yz, xz, xy).
 
     Attributes
     ----------
-    deviatoric : (..., 3, 3) ``S₀^dev`` at the end of the last increment, Pa
-    volumetric : (..., 3, 3) ``S₀^vol`` at the end of the last increment, Pa
-    arms : (..., n_terms, 3, 3) Maxwell-arm stresses ``Q_i`` (reference configuration), Pa
+    instantaneous : (..., 6) ``S₀``, the pulled-back instantaneous stress at the end of the last
+        increment, Pa
+    volumetric : (..., 6) its volumetric part ``S₀^vol = τ_m C⁻¹``, Pa; None when ``k = g`` (then
+        every arm sees the whole of S₀ and the split is not needed)
+    arms : (..., n_terms, 6) Maxwell-arm stresses ``Q_i`` (reference configuration), Pa
     """
 
-    deviatoric: np.ndarray
-    volumetric: np.ndarray
+    instantaneous: np.ndarray
+    volumetric: np.ndarray | None
     arms: np.ndarray
 
 
-def _pull_back(kin, P: np.ndarray, mean) -> tuple[np.ndarray, np.ndarray]:
-    """``(S₀^dev, S₀^vol)`` from the instantaneous P and mean Kirchhoff stress τ_m (...)."""
-    if not kin.plane:
-        Finv = np.linalg.inv(kin.F)
-        S = Finv @ P
-        S = 0.5 * (S + np.swapaxes(S, -1, -2))
-        S_vol = mean[..., None, None] * (Finv @ np.swapaxes(Finv, -1, -2))
-        return S - S_vol, S_vol
-    inv_J = 1.0 / kin.J
-    i00, i01, i10, i11 = kin.d * inv_J, -kin.b * inv_J, -kin.c * inv_J, kin.a * inv_J
-    S = np.zeros(P.shape)
-    S_vol = np.zeros(P.shape)
-    S[..., 0, 0] = i00 * P[..., 0, 0] + i01 * P[..., 1, 0]
-    S[..., 1, 1] = i10 * P[..., 0, 1] + i11 * P[..., 1, 1]
-    S[..., 0, 1] = S[..., 1, 0] = 0.5 * (i00 * P[..., 0, 1] + i01 * P[..., 1, 1]
-                                         + i10 * P[..., 0, 0] + i11 * P[..., 1, 0])
-    S[..., 2, 2] = P[..., 2, 2]
-    S_vol[..., 0, 0] = mean * (i00 * i00 + i01 * i01)
-    S_vol[..., 1, 1] = mean * (i10 * i10 + i11 * i11)
-    S_vol[..., 0, 1] = S_vol[..., 1, 0] = mean * (i00 * i10 + i01 * i11)
-    S_vol[..., 2, 2] = mean
-    return S - S_vol, S_vol
+def _plane_pull_back(kin, r: PrincipalResponse, split: bool):
+    """Closed-form ``S₀ = F⁻¹ P₀`` (and ``S₀^vol``) for plane strain, in Voigt order, (n, 6).
+
+    With ``P₀ = D_P F + α [[E, −H], [H, E]]`` (see :mod:`~seatfem.materials.principal`):
+    ``S₀ = D_P I + (α/J) adj(F) [[E, −H], [H, E]]``.
+    """
+    a, b, c, d, E, H, J = kin.a, kin.b, kin.c, kin.d, kin.E, kin.H, kin.J
+    lam1, lam2, _ = kin.lam
+    tau1, tau2, tau3 = r.tau
+    DP = (r.theta[0] * (lam1 + lam2) * lam2 - tau2) / J
+    w = (0.5 * (tau1 / lam1 + tau2 / lam2) / kin.Q - DP) / J
+    cross = a * b + c * d
+    S0 = np.zeros(np.shape(J) + (6,))
+    S0[..., 0] = DP + w * (d * E - b * H)
+    S0[..., 1] = DP + w * (a * E + c * H)
+    S0[..., 2] = tau3
+    S0[..., 5] = -0.5 * w * cross
+    if not split:
+        return S0, None
+    mean = (tau1 + tau2 + tau3) * (1.0 / 3.0)
+    m = mean / (J * J)
+    S_vol = np.zeros(S0.shape)
+    S_vol[..., 0] = m * (d * d + b * b)
+    S_vol[..., 1] = m * (a * a + c * c)
+    S_vol[..., 2] = mean
+    S_vol[..., 5] = -m * cross
+    return S0, S_vol
+
+
+def _general_pull_back(kin, P: np.ndarray, r: PrincipalResponse, split: bool):
+    """``S₀ = F⁻¹ P₀`` and ``S₀^vol = τ_m C⁻¹`` for any kinematics, Voigt order (..., 6)."""
+    Finv = np.linalg.inv(kin.F) if not kin.plane else np.linalg.inv(_plane_F(kin))
+    S0 = to_voigt(Finv @ P)
+    if not split:
+        return S0, None
+    mean = (r.tau[0] + r.tau[1] + r.tau[2]) / 3.0
+    return S0, to_voigt(mean[..., None, None] * (Finv @ np.swapaxes(Finv, -1, -2)))
+
+
+def _plane_F(kin) -> np.ndarray:
+    F = np.zeros(np.shape(kin.J) + (3, 3))
+    F[..., 0, 0], F[..., 0, 1], F[..., 1, 0], F[..., 1, 1], F[..., 2, 2] = kin.a, kin.b, kin.c, kin.d, 1.0
+    return F
 
 
 class Viscoelastic(Material):
@@ -85,7 +126,7 @@ class Viscoelastic(Material):
 
     >>> from seatfem.materials.hencky import LinearElastic
     >>> m = Viscoelastic(LinearElastic(15e3, 0.3, 60.0), g=[0.3003, 0.1997], tau=[0.010014, 0.1002])
-    >>> round(m.relaxation(0.0), 12), round(m.relaxation(1e3), 12)
+    >>> round(float(m.relaxation(0.0)), 12), round(float(m.relaxation(1e3)), 12)
     (1.0, 0.5)
     """
 
@@ -107,6 +148,9 @@ class Viscoelastic(Material):
         if moduli not in ("long-term", "instantaneous"):
             raise InputError(f"moduli = {moduli!r} is not allowed: must be 'long-term' or 'instantaneous'")
         self.base, self.g, self.tau, self.k, self.moduli = base, g, tau, k, moduli
+        self._g, self._k = [float(x) for x in g], [float(x) for x in k]
+        self._sum_g, self._sum_k = float(g.sum()), float(k.sum())
+        self._merged = bool(np.array_equal(g, k))
         long_term = moduli == "long-term"
         #: factors from the base response to the instantaneous one
         self.instantaneous_factors = ((1.0 / (1.0 - g.sum()), 1.0 / (1.0 - k.sum())) if long_term
@@ -138,54 +182,85 @@ class Viscoelastic(Material):
     # --- the Material interface ------------------------------------------------------------
     def initial_state(self, shape):
         shape = tuple(shape)
-        zeros = np.zeros(shape + (3, 3))
-        return ViscoelasticState(zeros, zeros.copy(), np.zeros(shape + (len(self.g), 3, 3)))
+        return ViscoelasticState(np.zeros(shape + (6,)), None if self._merged else np.zeros(shape + (6,)),
+                                 np.zeros(shape + (len(self.g), 6)))
 
     def _arm_factors(self, dt: float):
-        """``(a_i, γ_i)`` for the increment dt (γ → 1 as dt → 0)."""
+        """``(a_i, γ_i)`` for the increment dt (γ → 1 as dt → 0), as Python floats."""
         dt = check_range("dt", dt, 0.0)
         if dt == 0.0:
-            return np.ones_like(self.tau), np.ones_like(self.tau)
+            return [1.0] * len(self.g), [1.0] * len(self.g)
         x = dt / self.tau
-        return np.exp(-x), -np.expm1(-x) / x
+        return [float(v) for v in np.exp(-x)], [float(v) for v in -np.expm1(-x) / x]
 
-    def _update(self, F, state, dt, tangent):
+    def _arms(self, S0, S_vol, state, dt, with_history=False):
+        """New arm stresses and the total S (Voigt); with ``with_history`` also the part
+        ``S_H = Σ_i (a_i Q_i − γ_i drive_i^old)`` that the current F does not change."""
+        a, gamma = self._arm_factors(dt)
+        arms = np.empty(state.arms.shape)
+        change = S0 - state.instantaneous
+        S = (1.0 - self._sum_g) * S0
+        if not self._merged:
+            change_vol = S_vol - state.volumetric
+            S += (self._sum_g - self._sum_k) * S_vol
+        history = np.zeros(S0.shape) if with_history else None
+        for i, (g, k) in enumerate(zip(self._g, self._k)):
+            new = arms[..., i, :]
+            np.multiply(state.arms[..., i, :], a[i], out=new)
+            if with_history:
+                history += new
+                history -= (gamma[i] * g) * state.instantaneous
+                if not self._merged:
+                    history -= (gamma[i] * (k - g)) * state.volumetric
+            new += (gamma[i] * g) * change
+            if not self._merged:
+                new += (gamma[i] * (k - g)) * change_vol
+            S += new
+        return arms, S, history, gamma
+
+    def _plane_stress_kernel(self, kin, state, dt):
+        r0 = self.base.response(kin).scaled(*self.instantaneous_factors)
+        S0, S_vol = _plane_pull_back(kin, r0, not self._merged)
+        arms, S, _, _ = self._arms(S0, S_vol, state, dt)
+        a, b, c, d = kin.a, kin.b, kin.c, kin.d
+        xx, yy, zz, xy = S[..., 0], S[..., 1], S[..., 2], S[..., 5]
+        P = np.zeros(np.shape(kin.J) + (3, 3))
+        P[..., 0, 0] = a * xx + b * xy
+        P[..., 0, 1] = a * xy + b * yy
+        P[..., 1, 0] = c * xx + d * xy
+        P[..., 1, 1] = c * xy + d * yy
+        P[..., 2, 2] = zz
+        return P, ViscoelasticState(S0, S_vol, arms)
+
+    def _kernel(self, F, state, dt, tangent):
         kin = kinematics(F)
         if state is None:
             state = self.initial_state(np.shape(kin.J))
-        r0 = self.base.response(kin, tangent=tangent).scaled(*self.instantaneous_factors)
-        mean = (r0.tau[0] + r0.tau[1] + r0.tau[2]) / 3.0
-        S_dev, S_vol = _pull_back(kin, stress_from_response(kin, r0), mean)
-        a, gamma = self._arm_factors(dt)
-        history = np.zeros(S_dev.shape)
-        arms = np.empty(state.arms.shape)
-        for i in range(len(self.g)):
-            drive = self.g[i] * state.deviatoric + self.k[i] * state.volumetric
-            history += a[i] * state.arms[..., i, :, :] - gamma[i] * drive
-            arms[..., i, :, :] = (a[i] * state.arms[..., i, :, :]
-                                  + gamma[i] * (self.g[i] * (S_dev - state.deviatoric)
-                                                + self.k[i] * (S_vol - state.volumetric)))
-        f_dev = 1.0 - np.sum(self.g * (1.0 - gamma))
-        f_vol = 1.0 - np.sum(self.k * (1.0 - gamma))
+        if kin.plane and not tangent:
+            return self._plane_stress_kernel(kin, state, dt)
+        r0 = self.base.response(kin, tangent=True).scaled(*self.instantaneous_factors)
+        S0, S_vol = _general_pull_back(kin, stress_from_response(kin, r0), r0, not self._merged)
+        arms, _, history, gamma = self._arms(S0, S_vol, state, dt, with_history=True)
+        f_dev = 1.0 - float(np.sum(self.g * (1.0 - np.array(gamma))))
+        f_vol = 1.0 - float(np.sum(self.k * (1.0 - np.array(gamma))))
         r = r0.scaled(f_dev, f_vol)
-        P = stress_from_response(kin, r) + F @ history
-        return kin, r, P, history, ViscoelasticState(S_dev, S_vol, arms)
-
-    def first_piola_kirchhoff(self, F, state=None, dt=0.0):
-        _, _, P, _, new_state = self._update(F, state, dt, tangent=False)
-        return P, new_state
-
-    def stress_and_tangent(self, F, state=None, dt=0.0):
-        kin, r, P, history, new_state = self._update(F, state, dt, tangent=True)
+        history = from_voigt(history)
+        Fm = F if not kin.plane else _plane_F(kin)
+        P = stress_from_response(kin, r) + Fm @ history
+        new_state = ViscoelasticState(S0, S_vol, arms)
+        if not tangent:
+            return P, new_state
         A = tangent_from_response(kin, r)
         for i in range(3):
             A[..., i, :, i, :] += history
         return P, A, new_state
 
+    def first_piola_kirchhoff(self, F, state=None, dt=0.0):
+        return blockwise(self._kernel, F, state, dt, False)
+
+    def stress_and_tangent(self, F, state=None, dt=0.0):
+        return blockwise(self._kernel, F, state, dt, True)
+
     def dilatational_modulus(self, F, state=None):
         kin = kinematics(F)
         return dilatational_modulus(self.base.response(kin, tangent=True).scaled(*self.instantaneous_factors))
-
-    def instantaneous_response(self, kin) -> PrincipalResponse:
-        """Instantaneous principal response (base response with the moduli factors applied)."""
-        return self.base.response(kin).scaled(*self.instantaneous_factors)

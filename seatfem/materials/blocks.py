@@ -1,0 +1,76 @@
+"""Evaluate a material kernel over blocks of points.
+
+Large batches are cut into blocks of :data:`BLOCK` points. Each block's temporaries (a few
+dozen arrays of ``BLOCK`` floats) then stay in cache and are recycled by the allocator instead
+of being fresh memory pages on every call, which makes the stress call 2–3× faster for the
+10⁴–10⁵ points of a cushion mesh (measured in ``bench/material_throughput.py``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+
+from seatfem.errors import NumericalFailure
+from seatfem.materials.kinematics import inverted_point
+
+#: points per block
+BLOCK = 8192
+
+
+def _map_state(state, function):
+    """Apply ``function`` to every array field of a state dataclass (None stays None)."""
+    if state is None:
+        return None
+    return dataclasses.replace(state, **{f.name: (None if getattr(state, f.name) is None
+                                                  else function(getattr(state, f.name)))
+                                         for f in dataclasses.fields(state)})
+
+
+def blockwise(kernel, F: np.ndarray, state, *args):
+    """Run ``kernel(F_block, state_block, *args) -> tuple of outputs`` over blocks of points.
+
+    Parameters
+    ----------
+    kernel : callable returning a tuple; each item is an array with the block's points leading,
+        a state dataclass of such arrays, or None
+    F : (..., 3, 3) deformation gradients
+    state : state dataclass with leading shape ``F.shape[:-2]``, or None
+
+    Returns
+    -------
+    The kernel's outputs for all points, with the leading shape of F restored.
+    """
+    shape = F.shape[:-2]
+    n = math.prod(shape)
+    if n <= BLOCK:
+        return kernel(F, state, *args)
+    flat_F = F.reshape((n, 3, 3))
+    flat_state = _map_state(state, lambda x: x.reshape((n,) + x.shape[len(shape):]))
+    outputs = None
+    for start in range(0, n, BLOCK):
+        block = slice(start, min(start + BLOCK, n))
+        try:
+            results = kernel(flat_F[block], _map_state(flat_state, lambda x: x[block]), *args)
+        except NumericalFailure as error:
+            if not hasattr(error, "point"):
+                raise
+            point = tuple(int(i) for i in np.unravel_index(start + error.point[0], shape))
+            raise inverted_point(error.jacobian, point) from None
+        if outputs is None:
+            outputs = [None if r is None else
+                       (_map_state(r, lambda x: np.empty((n,) + x.shape[1:])) if dataclasses.is_dataclass(r)
+                        else np.empty((n,) + r.shape[1:])) for r in results]
+        for out, r in zip(outputs, results):
+            if r is None:
+                continue
+            if dataclasses.is_dataclass(r):
+                for f in dataclasses.fields(r):
+                    if getattr(r, f.name) is not None:
+                        getattr(out, f.name)[block] = getattr(r, f.name)
+            else:
+                out[block] = r
+    return tuple(_map_state(o, lambda x: x.reshape(shape + x.shape[1:])) if dataclasses.is_dataclass(o)
+                 else (None if o is None else o.reshape(shape + o.shape[1:])) for o in outputs)
