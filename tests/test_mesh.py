@@ -6,30 +6,14 @@ import pytest
 from seatfem.errors import InputError
 from seatfem.mesh import CELL_KINDS, CellBlock, Mesh, rectangle
 from seatfem.mesh.geometry import shape_functions, shape_gradients
+from seatfem.mesh.topology import edge_owners, owner_on_left
 
 TYPES = [k.name for k in CELL_KINDS]
 
 
 def part_on_left(mesh: Mesh, side_set: str) -> bool:
-    """True when every edge of ``side_set`` has the centroid of its owning cell on its left."""
-    edges = mesh.side_sets[side_set]
-    centroids = np.concatenate([mesh.points[b.cells[:, : b.kind.n_corners]].mean(axis=1)
-                                for b in mesh.blocks])
-    corners = [b.cells[:, : b.kind.n_corners] for b in mesh.blocks]
-    owner_of_node_pair = {}
-    offset = 0
-    for c in corners:
-        for k in range(c.shape[1]):
-            for cell, (a, z) in enumerate(zip(c[:, k], np.roll(c, -1, axis=1)[:, k])):
-                owner_of_node_pair[frozenset((int(a), int(z)))] = offset + cell
-        offset += c.shape[0]
-    for a, b in edges:
-        cell = owner_of_node_pair[frozenset((int(a), int(b)))]
-        t = mesh.points[b] - mesh.points[a]
-        r = centroids[cell] - mesh.points[a]
-        if t[0] * r[1] - t[1] * r[0] <= 0:
-            return False
-    return True
+    """True when every edge of ``side_set`` has its owning cell on its left."""
+    return bool(owner_on_left(mesh.points, mesh.blocks, mesh.side_sets[side_set]).all())
 
 
 @pytest.mark.parametrize("cell_type", TYPES)
@@ -53,10 +37,15 @@ def test_rectangle_area_centroid_and_sets(cell_type):
 def test_side_set_normal_points_outward():
     mesh = rectangle(1.0, 1.0, 2, 2)
     for name, outward in (("bottom", (0, -1)), ("right", (1, 0)), ("top", (0, 1)), ("left", (-1, 0))):
-        e = mesh.side_sets[name]
-        t = mesh.points[e[:, 1]] - mesh.points[e[:, 0]]
-        n = np.column_stack([t[:, 1], -t[:, 0]]) / np.linalg.norm(t, axis=1)[:, None]
-        np.testing.assert_allclose(n, np.tile(outward, (len(e), 1)), atol=1e-14)
+        n = mesh.side_set_normals(name)
+        np.testing.assert_allclose(n, np.tile(outward, (len(n), 1)), atol=1e-14)
+
+
+def test_edge_owners_finds_the_cell_of_each_side():
+    mesh = rectangle(3.0, 1.0, 3, 1)                 # cells 0, 1, 2 left to right
+    np.testing.assert_array_equal(edge_owners(mesh.points, mesh.blocks, mesh.side_sets["bottom"]), [0, 1, 2])
+    with pytest.raises(InputError, match="edges that bound no cell"):
+        edge_owners(mesh.points, mesh.blocks, np.array([[0, 6]]))
 
 
 @pytest.mark.parametrize("kind", CELL_KINDS, ids=TYPES)

@@ -8,7 +8,7 @@ import pytest
 from seatfem.mesh.geometry import areas_and_centroids
 from seatfem.scene import PaperScene, body_outline
 from seatfem.verification import mesh as mesh_checks
-from tests.test_mesh import part_on_left
+from seatfem.mesh.topology import owner_on_left
 
 
 @pytest.fixture(scope="module")
@@ -67,13 +67,24 @@ def test_named_sets_lie_where_they_should(scene, mesh):
     assert on_knee.sum() >= 2
 
 
-def test_side_sets_have_their_part_on_the_left(mesh):
+def test_side_sets_have_their_part_on_the_left(scene, mesh):
     for name in ("cushion_top", "cushion_bottom", "body_skin", "body_top", "it_boundary", "femur_boundary"):
         assert len(mesh.side_sets[name]) > 0, name
-        assert part_on_left(mesh, name), name
-    e = mesh.side_sets["cushion_top"]
-    t = mesh.points[e[:, 1]] - mesh.points[e[:, 0]]
-    assert np.all(t[:, 0] < 0)                         # outward normal (t_y, -t_x) is +y
+        assert owner_on_left(mesh.points, mesh.blocks, mesh.side_sets[name]).all(), name
+    np.testing.assert_allclose(mesh.side_set_normals("cushion_top"), [[0.0, 1.0]] * len(mesh.side_sets["cushion_top"]),
+                               atol=1e-12)
+    np.testing.assert_allclose(mesh.side_set_normals("cushion_bottom")[:, 1], -1.0, atol=1e-12)
+    assert np.all(mesh.side_set_normals("body_top")[:, 1] > 0.999)
+    # independent of the orientation code: the muscle's outward normal at the IT points into the bone
+    e = mesh.side_sets["it_boundary"]
+    mid = mesh.points[e].mean(axis=1)
+    assert np.all(np.einsum("ij,ij->i", mesh.side_set_normals("it_boundary"), np.asarray(scene.it_centre) - mid) > 0)
+    # skin: knee end faces +x, the rest faces away from the body (down or backwards)
+    e = mesh.side_sets["body_skin"]
+    n, mid = mesh.side_set_normals("body_skin"), mesh.points[e].mean(axis=1)
+    knee = np.isclose(mid[:, 0], scene.knee_x)
+    assert np.all(n[knee, 0] > 0.999)
+    assert np.all(n[~knee, 1] < 0) and np.all(n[~knee, 0] < 0.2)
 
 
 def test_same_parameters_give_the_same_mesh(scene, mesh):

@@ -15,6 +15,7 @@ from seatfem.errors import InputError
 from seatfem.mesh.cells import CellKind, kind_of_gmsh_type
 from seatfem.mesh.geometry import areas_and_centroids
 from seatfem.mesh.mesh import CellBlock, Mesh
+from seatfem.mesh.topology import owner_on_left
 
 
 def _reversing_permutation(kind: CellKind) -> np.ndarray:
@@ -46,26 +47,7 @@ def _group_elements(dim: int, tag: int) -> list[tuple[int, np.ndarray]]:
 
 def _orient_edges(points: np.ndarray, blocks: list[CellBlock], edges: np.ndarray) -> np.ndarray:
     """Turn each boundary edge (m, 2) so that the cell it belongs to lies on its left."""
-    n = points.shape[0]
-    keys, owners = [], []
-    for b in blocks:
-        c = b.cells[:, : b.kind.n_corners]
-        a, z = c, np.roll(c, -1, axis=1)
-        keys.append((np.minimum(a, z) * n + np.maximum(a, z)).ravel())
-        centre = points[c].mean(axis=1)                                # (n_cells, 2)
-        owners.append(np.repeat(centre, c.shape[1], axis=0))
-    keys, owners = np.concatenate(keys), np.concatenate(owners)
-    order = np.argsort(keys, kind="stable")
-    edge_keys = np.minimum(edges[:, 0], edges[:, 1]) * n + np.maximum(edges[:, 0], edges[:, 1])
-    pos = np.searchsorted(keys[order], edge_keys)
-    pos = np.minimum(pos, len(order) - 1)
-    if np.any(keys[order][pos] != edge_keys):
-        raise InputError("a 1D physical group has edges that bound no cell: must lie on a part")
-    centre = owners[order][pos]
-    t = points[edges[:, 1]] - points[edges[:, 0]]
-    r = centre - points[edges[:, 0]]
-    flip = t[:, 0] * r[:, 1] - t[:, 1] * r[:, 0] < 0.0
-    return np.where(flip[:, None], edges[:, ::-1], edges)
+    return np.where(owner_on_left(points, blocks, edges)[:, None], edges, edges[:, ::-1])
 
 
 def from_gmsh() -> Mesh:

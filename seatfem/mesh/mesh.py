@@ -123,6 +123,11 @@ class Mesh:
         b = self.block(part)
         return float(areas_and_centroids(b.kind, self.points[b.cells])[0].sum())
 
+    def side_set_normals(self, name: str) -> np.ndarray:
+        """Unit outward normals (m, 2) of the edges of side set ``name``."""
+        from seatfem.mesh.topology import outward_normals
+        return outward_normals(self.points, self.side_sets[name])
+
     # ---- checks -----------------------------------------------------------------------------
     def validate(self) -> "Mesh":
         """Check the mesh and return it; raise :class:`InputError` on the first kind of fault.
