@@ -14,8 +14,13 @@ import json, sys
 import numpy as np
 from seatfem.scene import PaperScene
 from seatfem.viz.model_figures import model_mesh_figure
+from seatfem.viz.offscreen import RenderUnavailable
 from PIL import Image
-path = model_mesh_figure(sys.argv[1], PaperScene(), mesh_size=0.03, window_size=(640, 300))
+try:
+    path = model_mesh_figure(sys.argv[1], PaperScene(), mesh_size=0.03, window_size=(640, 300))
+except RenderUnavailable as error:
+    print(json.dumps({"unavailable": str(error)}))
+    sys.exit(0)
 img = np.asarray(Image.open(path).convert("RGB"), dtype=float)
 print(json.dumps({"shape": list(img.shape), "std": float(img.std()),
                   "n_colours": int(len(np.unique(img.reshape(-1, 3), axis=0)))}))
@@ -28,22 +33,16 @@ def clean_env(**extra):
     return env
 
 
-def render_available() -> str | None:
-    from seatfem.viz.offscreen import render_problem
-    return render_problem()
-
-
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="the EGL set-up is Linux-only")
 def test_mesh_render_is_a_non_blank_png_and_vtk_stays_quiet(tmp_path):
-    problem = render_available()
-    if problem is not None:
-        pytest.skip(f"no off-screen rendering on this machine: {problem}")
     out = subprocess.run([sys.executable, "-c", RENDER_SCRIPT, str(tmp_path / "mesh.png")],
                          capture_output=True, text=True, env=clean_env(), timeout=300)
     assert out.returncode == 0, out.stderr
+    figures = json.loads(out.stdout.strip().splitlines()[-1])
+    if "unavailable" in figures:
+        pytest.skip(f"no off-screen rendering on this machine: {figures['unavailable']}")
     assert "WARN" not in out.stderr and "X server" not in out.stderr, out.stderr
     assert out.stderr.strip() == "", out.stderr
-    figures = json.loads(out.stdout.strip().splitlines()[-1])
     assert figures["shape"] == [300, 640, 3]              # height × width of the requested window
     assert figures["std"] > 10.0 and figures["n_colours"] > 20
 
