@@ -131,7 +131,8 @@ class Body:
         check_orientation(J, self.first_element, self.part)
         if self.element.cell_type == "quad4":                        # corners too (Quad4R)
             x = self.reference + u_cells
-            corner = np.cross(np.roll(x, -1, axis=1) - x, np.roll(x, 1, axis=1) - x)
+            a, b = np.roll(x, -1, axis=1) - x, np.roll(x, 1, axis=1) - x     # edges at corners
+            corner = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
             check_orientation(corner, self.first_element, self.part, "corner area")
         return F2, J
 
