@@ -97,10 +97,16 @@ def test_same_parameters_give_the_same_mesh(scene, mesh):
 
 
 @pytest.mark.parametrize("element", ["quad", "tri"])
-def test_halving_mesh_size_multiplies_cells_by_three_to_four(scene, element):
-    coarse = scene.build_mesh(mesh_size=0.016, element=element).n_cells
-    fine = scene.build_mesh(mesh_size=0.008, element=element).n_cells
-    assert 3.0 <= fine / coarse <= 4.0, (coarse, fine)
+@pytest.mark.parametrize("coarse_size", [None, 0.016])
+def test_halving_mesh_size_multiplies_cells_by_three_to_four(scene, element, coarse_size):
+    """A uniform 2D mesh has 4× the cells at half the size; refinement zones that are fixed in
+    absolute distance (IT zone, contact depth) pull the ratio below 4, and the all-quad
+    recombination adds a few per cent of noise either way (4.05 at the default size), hence
+    the band [3, 4.2]."""
+    h = scene.mesh_size_m if coarse_size is None else coarse_size
+    coarse = scene.build_mesh(mesh_size=h, element=element).n_cells
+    fine = scene.build_mesh(mesh_size=h / 2, element=element).n_cells
+    assert 3.0 <= fine / coarse <= 4.2, (coarse, fine)
 
 
 def test_size_field_refines_near_the_it(scene, mesh):
