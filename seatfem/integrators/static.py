@@ -10,10 +10,12 @@ Each increment ``t → t + Δt``:
    variables advancing by ``Δt``);
 3. if Newton fails (no convergence, an inverted element, a singular tangent), the increment is
    retried from the last converged state with ``Δt ← cutback · Δt``, at most ``max_cutbacks``
-   times in a row; after two easy increments in a row the step grows back by ``1/cutback``,
+   times in a row; after two easy increments in a row (at most a third of Newton's
+   iteration limit) the step grows back by ``1/cutback``,
    never beyond the nominal ``(t_end − t0)/steps``.
 
-The loads and prescribed values follow the system's own amplitudes in pseudo-time. The result
+The loads and prescribed values follow the system's own amplitudes in pseudo-time (or, with
+``ramp_loads``, the external force grows with the load factor). The result
 holds every increment's residual history and the reactions ``r = f_int − f_ext`` (nonzero on
 prescribed dofs) at the end.
 """
@@ -73,6 +75,10 @@ class Static:
         Step reduction factor on failure, in (0, 1) (default 0.5).
     max_cutbacks : int
         Consecutive failures allowed before :class:`NumericalFailure` (default 8).
+    ramp_loads : bool
+        ``True`` scales the system's external force by the load factor
+        ``λ = (t − t0)/(t_end − t0)`` (for loads that are constant in time, such as gravity);
+        ``False`` (default) takes it as the system gives it at each pseudo-time.
     newton_options
         Passed to :func:`newton` (e.g. ``force_tol``, ``energy_tol``, ``max_iterations``);
         ``max_iterations`` defaults to 15 here.
@@ -80,13 +86,15 @@ class Static:
 
     def __init__(self, system: MechanicalSystem, steps: int = 10, *,
                  solver: LinearSolver | None = None, cutback: float = 0.5,
-                 max_cutbacks: int = 8, **newton_options):
+                 max_cutbacks: int = 8, ramp_loads: bool = False, **newton_options):
         if int(steps) != steps or steps < 1:
             raise InputError(f"steps = {steps!r} is not allowed: must be an integer >= 1")
         self.system, self.steps = system, int(steps)
         self.solver = SuperLU() if solver is None else solver
         self.cutback = check_range("cutback", cutback, 0.0, 1.0, low_open=True, high_open=True)
         self.max_cutbacks = int(max_cutbacks)
+        self.ramp_loads = bool(ramp_loads)
+        self._span = (0.0, 1.0)
         self.newton_options = {"max_iterations": 15, **newton_options}
         self._last = None       # (q, f_int, K) of the last converged increment, for the predictor
 
@@ -108,6 +116,7 @@ class Static:
         state = sys.initial_state() if state is None else state
         zero_v = np.zeros(sys.n_dof)
         nominal = (t_end - t0) / self.steps
+        self._span = (t0, t_end)
         t, dt, easy, failures = t0, nominal, 0, 0
         history: list[Increment] = []
         first, self._last = True, None
@@ -127,7 +136,7 @@ class Static:
             history.append(record)
             if record.converged:
                 q, state, t, failures, first = q_new, state_new, t_new, 0, False
-                easy = easy + 1 if record.iterations <= 6 else 0
+                easy = easy + 1 if record.iterations <= self.newton_options["max_iterations"] // 3 else 0
                 if easy >= 2:
                     dt, easy = min(dt / self.cutback, nominal), 0
                 if on_increment is not None:
@@ -142,9 +151,17 @@ class Static:
         reactions = self._reactions(q, state, t, zero_v, nominal)
         return StaticResult(q=q, state=state, t=t, reactions=reactions, increments=history)
 
+    def _external(self, q: np.ndarray, t: float) -> np.ndarray:
+        """The system's external force at ``t``, times the load factor when ``ramp_loads``."""
+        f = self.system.external_force(q, t)
+        if self.ramp_loads:
+            t0, t_end = self._span
+            f = f * ((t - t0) / (t_end - t0))
+        return f
+
     def _reactions(self, q, state, t, zero_v, dt) -> np.ndarray:
         f_int, _ = self.system.internal_force(q, zero_v, 0.0, state)
-        return f_int - self.system.external_force(q, t)
+        return f_int - self._external(q, t)
 
     def _increment(self, q, state, t, t_new, zero_v, first):
         """Predictor + Newton for one increment; returns ``(q, state, Increment)``."""
@@ -155,7 +172,7 @@ class Static:
         free = np.setdiff1d(np.arange(sys.n_dof), p)
         if free.size == 0:
             raise InputError("Dirichlet conditions prescribe every dof: nothing to solve")
-        f_ext = sys.external_force(q, t_new)
+        f_ext = self._external(q, t_new)
         if self._last is not None and self._last[0] is q:   # tangent of the converged state
             f_int, K = self._last[1], self._last[2]
         else:
@@ -174,7 +191,7 @@ class Static:
             fi, Kx, _, st = sys.tangent(x, zero_v, dt, state)
             Kx = Kx.tocsr()
             trial.update(state=st, f_int=fi, K=Kx)
-            r = fi - sys.external_force(x, t_new)
+            r = fi - self._external(x, t_new)
             return r[free], Kx[free][:, free]
 
         # force scale: applied loads and the linearly predicted reactions
