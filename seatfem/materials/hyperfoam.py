@@ -45,8 +45,9 @@ class Hyperfoam(Hyperelastic):
             raise InputError(f"mu, alpha, beta have lengths {len(mu)}, {len(alpha)}, {len(beta)}: "
                              "they must be equal and between 1 and 6")
         for i in range(len(mu)):
-            check_range(f"mu[{i}]*alpha[{i}]", mu[i] * alpha[i], 0.0, low_open=True)
+            check_range(f"mu[{i}]*alpha[{i}]", float(mu[i] * alpha[i]), 0.0, low_open=True)
             check_range(f"beta[{i}]", beta[i], -1.0 / 3.0, low_open=True)
+        check_range("sum(mu) (the shear modulus)", float(mu.sum()), 0.0, low_open=True)
         self.mu, self.alpha, self.beta = mu, alpha, beta
         # terms that share an exponent share their λ^α: coefficients Σ 2μ_i/α_i per unique α
         self._alphas = np.unique(alpha)

@@ -94,12 +94,12 @@ def mode_stretches(material, mode: str, strain, on_failure: str = "raise") -> np
                            f"{strain[failed][0]:.6g}")
 
 
-def nominal_stress(material, mode: str, strain) -> np.ndarray:
+def nominal_stress(material, mode: str, strain, on_failure: str = "raise") -> np.ndarray:
     """Nominal (first Piola–Kirchhoff) stress ``P₁ = τ₁/λ₁`` of the loaded direction, (n,) Pa.
 
     For ``volumetric`` it is the nominal stress of each (equal) direction.
     """
-    lam = mode_stretches(material, mode, strain)
+    lam = mode_stretches(material, mode, strain, on_failure)
     return hyperelastic_part(material).principal_kirchhoff(lam)[:, 0] / lam[:, 0]
 
 
