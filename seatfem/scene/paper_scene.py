@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from seatfem.scene import gmsh_build
+from seatfem.scene.outline import body_outline
 from seatfem.scene.validation import validate_scene
 
 
@@ -76,8 +78,8 @@ class PaperScene:
     Examples
     --------
     >>> scene = PaperScene()
-    >>> scene.it_centre
-    (0.12, 0.14)
+    >>> [round(v, 6) for v in scene.it_centre]
+    [0.12, 0.14]
     >>> {k: round(v, 3) for k, v in scene.sensor_x.items()}
     {'A': 0.07, 'B': 0.12, 'C': 0.32}
     >>> PaperScene(gap_m=-0.01)
@@ -153,8 +155,8 @@ class PaperScene:
     @property
     def it_centre(self) -> tuple[float, float]:
         """(x, y) of the IT centre, its rigid-body reference point and where ``it_mass_kg`` sits."""
-        return (round(self.body_rear_x_m + self.it_x_m, 12),
-                round(self.skin_lowest_y + self.it_tissue_m + self.it_radius_m, 12))
+        return (self.body_rear_x_m + self.it_x_m,
+                self.skin_lowest_y + self.it_tissue_m + self.it_radius_m)
 
     @property
     def skin_lowest_point(self) -> tuple[float, float]:
@@ -168,7 +170,6 @@ class PaperScene:
 
     def lower_skin_y(self, x: np.ndarray | float) -> np.ndarray:
         """y of the body's lower skin at ``x`` (any shape), m; see :mod:`seatfem.scene.outline`."""
-        from seatfem.scene.outline import body_outline
         return body_outline(self).lower_skin_y(x)
 
     @property
@@ -206,5 +207,4 @@ class PaperScene:
 
     def build_mesh(self, mesh_size: float | None = None, element: str = "quad", order: int = 1):
         """Mesh the scene with gmsh's OCC kernel; see :func:`seatfem.scene.gmsh_build.build_mesh`."""
-        from seatfem.scene.gmsh_build import build_mesh
-        return build_mesh(self, mesh_size=mesh_size, element=element, order=order)
+        return gmsh_build.build_mesh(self, mesh_size=mesh_size, element=element, order=order)
