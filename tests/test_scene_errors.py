@@ -27,6 +27,7 @@ CASES = [
     (dict(n_cycles=0), r"n_cycles = 0 is not allowed: must be an integer >= 1"),
     (dict(n_amplitude_cycles=60), r"n_amplitude_cycles = 60 is not allowed: must be <= n_cycles = 50"),
     (dict(frequencies_hz=(10.0, -1.0)), r"frequencies_hz = -1.0 is not allowed: must be > 0"),
+    (dict(moduli="relaxed"), r"moduli = 'relaxed' is not allowed: must be 'long-term' or 'instantaneous'"),
     (dict(it_refinement=0.5), r"it_refinement = 0.5 is not allowed: must be >= 1"),
 ]
 

@@ -56,7 +56,16 @@ class PaperScene:
         femur_mass_kg : lower-leg mass on the femur reference point, 4.5.
         gravity_m_s2 : 9.81, acting in −y.
         thickness_m : out-of-plane depth of the plane-strain slice, 1.0.
-        friction : Coulomb coefficient skin ↔ cushion, 0.5.
+        friction : Coulomb coefficient skin ↔ cushion, 0.5 (penalty contact, body skin = master,
+            cushion top = slave; pressure is read on the cushion nodes).
+    Boundary conditions (fixed by the model, recorded here for reference)
+        The cushion bottom is held in x and follows the base motion in y. The body's upper cut
+        (node set ``body_top``) has u_x = 0 and moves freely in y: our reading of the study's
+        "limited to move in the X-direction only", which would otherwise forbid the settling.
+    Material conventions
+        moduli : ``"long-term"`` (default) or ``"instantaneous"`` — how the hyperelastic constants
+            are read when a Prony series is attached (instantaneous = long-term / (1 − Σg)).
+        elastic_cushion_prony : give the linear elastic cushions the foam's Prony series, True.
     Steps
         settle_time_s : gravity settling step, 15.
         base_amplitude_m : amplitude A of u_y(t) = A sin(2πf(t − t_settle)) at the cushion bottom, 0.003.
@@ -111,6 +120,8 @@ class PaperScene:
     gravity_m_s2: float = 9.81
     thickness_m: float = 1.0
     friction: float = 0.5
+    moduli: str = "long-term"
+    elastic_cushion_prony: bool = True
     settle_time_s: float = 15.0
     base_amplitude_m: float = 0.003
     frequencies_hz: tuple[float, ...] = (0.1, 1.0, 10.0, 20.0, 50.0)

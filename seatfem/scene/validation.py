@@ -67,6 +67,8 @@ def validate_scene(s: "PaperScene") -> None:
         check_range(name, getattr(s, name), 0.0, low_open=True)
     for name in _NON_NEGATIVE:
         check_range(name, getattr(s, name), 0.0)
+    if s.moduli not in ("long-term", "instantaneous"):
+        raise InputError(f"moduli = {s.moduli!r} is not allowed: must be 'long-term' or 'instantaneous'")
     for name in ("it_refinement", "contact_refinement"):
         check_range(name, getattr(s, name), 1.0)
     for name in ("n_cycles", "n_amplitude_cycles"):
