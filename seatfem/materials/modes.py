@@ -73,8 +73,12 @@ def mode_stretches(material, mode: str, strain, on_failure: str = "raise") -> np
         return tau[:, a], sum(D[:, a, b] for b in free), np.abs(tau).max(axis=1) + scale
 
     r, slope, size = residual_and_slope(e)
+
+    def converged():      # small residual, or a Newton correction at round-off level
+        return (np.abs(r) <= 1e-12 * size) | (np.abs(r) <= 1e-15 * np.abs(slope))
+
     for _ in range(60):
-        if (np.abs(r) <= 1e-12 * size).all():
+        if converged().all():
             lam[:, list(free)] = np.exp(e)[:, None]
             return lam
         step = np.clip(-r / np.where(slope > 0.0, slope, np.abs(slope) + scale), -0.5, 0.5)
@@ -86,7 +90,7 @@ def mode_stretches(material, mode: str, strain, on_failure: str = "raise") -> np
             step = np.where(worse, 0.5 * step, step)
         e = e + step
         r, slope, size = r_new, slope_new, size_new
-    failed = ~(np.abs(r) <= 1e-12 * size)
+    failed = ~converged()
     if on_failure == "nan":
         lam[failed] = np.nan
         return lam
