@@ -95,7 +95,9 @@ class Body:
         geometry = reference_geometry(self.reference, element.shape_gradients(rule[0]), rule[1],
                                       self.thickness, first_element=self.first_element, part=part)
         self.gradients, self.volumes = geometry.gradients, geometry.volumes
+        self._gradients_t = np.ascontiguousarray(np.swapaxes(self.gradients, -1, -2))
         self._operator = None                                             # B, built on first use
+        self._zero_rate = np.zeros(len(self.cells))
         self.scatter = Scatter(self.cells, self.n_points)
         self.density = float(material.density)
         self.element_mass = self._hrz_mass()                              # (n_el, n_en)
@@ -124,6 +126,10 @@ class Body:
                                 wave_speed)
 
     # ----------------------------------------------------------------------------- kinematics
+    def _cells_of(self, w: np.ndarray) -> np.ndarray:
+        """Nodal values ``w (n_points, 2)`` gathered per element: ``(n_el, n_en, 2)``."""
+        return np.take(w, self.cells, axis=0)
+
     def _deformation(self, u_cells: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``F2 (n_el, n_qp, 2, 2)`` and ``J (n_el, n_qp)``; NumericalFailure if inverted."""
         F2 = in_plane_deformation_gradient(self.gradients, u_cells)
@@ -131,8 +137,9 @@ class Body:
         check_orientation(J, self.first_element, self.part)
         if self.element.cell_type == "quad4":                        # corners too (Quad4R)
             x = self.reference + u_cells
-            a, b = np.roll(x, -1, axis=1) - x, np.roll(x, 1, axis=1) - x     # edges at corners
-            corner = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+            e = x[:, [1, 2, 3, 0]] - x                                 # edge a → a+1
+            p = e[:, [3, 0, 1, 2]]                                     # edge a−1 → a
+            corner = p[..., 0] * e[..., 1] - p[..., 1] * e[..., 0]     # (e_(a−1) × e_a)_z
             check_orientation(corner, self.first_element, self.part, "corner area")
         return F2, J
 
@@ -142,44 +149,48 @@ class Body:
             return quad_time_steps(x, 1.0)
         if self.element.time_step_formula == "tri3":
             return triangle_time_steps(x, 1.0)
-        area = (self.volumes * 1.0).sum(axis=1) / self.thickness
+        area = self.volumes.sum(axis=1) / self.thickness
         return np.sqrt(area) / 2.0
 
     def _bulk_viscous(self, u_cells, v_cells, F, F2, J, mat_state):
-        """Bulk-viscous ``P (n_el, n_qp, 2, 2)``, ``∂p/∂ε̇ · J dV (n_el, n_qp)``, current
-        gradients ``(n_el, n_qp, n_en, 2)``, rate ``(n_el,)`` and power (W)."""
-        Fdot = np.einsum("eai,eqaj->eqij", v_cells, self.gradients)
+        """Bulk-viscous ``P (n_el, n_qp, 2, 2)``, ``∂p/∂ε̇ · J dV (n_el, n_qp)``, ``F⁻¹``,
+        element-mean rate ``(n_el,)`` and power (W)."""
+        Fdot = np.swapaxes(v_cells, 1, 2)[:, None] @ self.gradients       # Ḟ (n_el, n_qp, 2, 2)
         Finv, _ = inv2(F2)
-        rate = np.einsum("eqij,eqji->eq", Fdot, Finv)                     # tr(Ḟ F⁻¹)
+        rate = (Fdot[..., 0, 0] * Finv[..., 0, 0] + Fdot[..., 0, 1] * Finv[..., 1, 0]
+                + Fdot[..., 1, 0] * Finv[..., 0, 1] + Fdot[..., 1, 1] * Finv[..., 1, 1])
         wave = np.sqrt(self.material.dilatational_modulus(F, mat_state) / self.density)
         length = self._lengths(self.reference + u_cells)[:, None]
         bv = self.bulk_viscosity
         p = bv.pressure(rate, self.density, wave, length)
-        slope = bv.pressure_slope(rate, self.density, wave, length) * J * self.volumes
+        JdV = J * self.volumes
+        slope = bv.pressure_slope(rate, self.density, wave, length) * JdV
         P = (J * p)[..., None, None] * np.swapaxes(Finv, -1, -2)
-        power = float(np.sum(p * rate * J * self.volumes))
-        current = np.einsum("eqaJ,eqJj->eqaj", self.gradients, Finv)
-        return P, slope, current, rate.mean(axis=1), power
+        power = float(np.vdot(p * rate, JdV))
+        return P, slope, Finv, rate.mean(axis=1), power
 
-    def _forces(self, u, v, F, F2, J, P, mat_state, with_damping=False):
-        """Element forces ``(n_el, n_en, 2)``, optional damping matrices, and the trial state."""
-        u_cells = u[self.cells]
+    def _forces(self, u_cells, v_cells, F, F2, J, P, mat_state, with_damping=False):
+        """Element forces ``(n_el, n_en, 2)``, optional damping matrices, and the trial state.
+
+        ``f_e,ai = Σ_q dV P_iJ ∂N_a/∂X_J``, as the batched product ``(dV P) Gᵀ``.
+        """
         P2 = P[..., :2, :2]
-        rate, power_bv, C = np.zeros(self.n_elements), 0.0, None
-        if self.bulk_viscosity is not None and v is not None and np.any(v[self.nodes]):
-            v_cells = v[self.cells]
-            Pbv, slope, current, rate, power_bv = self._bulk_viscous(u_cells, v_cells, F, F2, J,
-                                                                     mat_state)
+        rate, power_bv, C = self._zero_rate, 0.0, None
+        if self.bulk_viscosity is not None and v_cells is not None and v_cells.any():
+            Pbv, slope, Finv, rate, power_bv = self._bulk_viscous(u_cells, v_cells, F, F2, J,
+                                                                  mat_state)
             P2 = P2 + Pbv
             if with_damping:
+                current = self.gradients @ Finv                           # ∂N_a/∂x_j
                 C = np.einsum("eqai,eqbk,eq->eaibk", current, current, slope, optimize=True)
                 C = C.reshape(self.n_elements, 2 * self.element.n_nodes, -1)
-        fe = np.einsum("eqaj,eqij,eq->eai", self.gradients, P2, self.volumes, optimize=True)
+        PV = P2 * self.volumes[..., None, None]
+        fe = np.swapaxes((PV @ self._gradients_t).sum(axis=1), 1, 2)       # (n_el, n_en, 2)
         energy_hg = power_hg = 0.0
         if self.hourglass is not None and self.hourglass.active:
-            v_cells = np.zeros_like(u_cells) if v is None else v[self.cells]
-            f_hg, energy_hg, power_hg = self.hourglass.force(u_cells, v_cells)
-            fe = fe + f_hg
+            v_hg = np.zeros_like(u_cells) if v_cells is None else v_cells
+            f_hg, energy_hg, power_hg = self.hourglass.force(u_cells, v_hg)
+            fe += f_hg
             if with_damping and self.hourglass.form == "viscous":
                 C = self.hourglass.matrix() if C is None else C + self.hourglass.matrix()
         state = BodyState(mat_state, rate, energy_hg, power_hg, power_bv)
@@ -193,10 +204,12 @@ class Body:
     def internal_force(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState
                        ) -> tuple[np.ndarray, BodyState]:
         """``f_int (n_points, 2)`` in N and the trial state; ``u``, ``v`` are ``(n_points, 2)``."""
-        F2, J = self._deformation(u[self.cells])
+        u_cells = self._cells_of(u)
+        v_cells = None if v is None else self._cells_of(v)
+        F2, J = self._deformation(u_cells)
         F = plane_strain(F2)
         P, mat_state = self.material.first_piola_kirchhoff(F, state.material, dt)
-        fe, _, trial = self._forces(u, v, F, F2, J, P, mat_state)
+        fe, _, trial = self._forces(u_cells, v_cells, F, F2, J, P, mat_state)
         return self.scatter.vector(fe), trial
 
     def tangent(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState):
@@ -206,10 +219,12 @@ class Body:
         ``K`` is exact at rest; with motion it leaves out the dependence of the bulk-viscous
         pressure on ``u`` (its velocity dependence is ``C``).
         """
-        F2, J = self._deformation(u[self.cells])
+        u_cells = self._cells_of(u)
+        v_cells = None if v is None else self._cells_of(v)
+        F2, J = self._deformation(u_cells)
         F = plane_strain(F2)
         P, A, mat_state = self.material.stress_and_tangent(F, state.material, dt)
-        fe, Ce, trial = self._forces(u, v, F, F2, J, P, mat_state, with_damping=True)
+        fe, Ce, trial = self._forces(u_cells, v_cells, F, F2, J, P, mat_state, with_damping=True)
         if self._operator is None:
             self._operator = gradient_operator(self.gradients)
         B = self._operator
@@ -244,7 +259,7 @@ class Body:
             dt = triangle_time_steps(x, wave)
         else:
             Finv, _ = inv2(F2)
-            current = np.einsum("eqaJ,eqJj->eqaj", self.gradients, Finv)
+            current = self.gradients @ Finv
             shear = np.minimum(self.material.shear_modulus, modulus / 2.0)
             dt = eigenvalue_time_steps(current, J * self.volumes, self.element_mass, modulus,
                                        shear)

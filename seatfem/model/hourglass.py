@@ -41,6 +41,7 @@ class HourglassControl:
     def __init__(self, gamma: np.ndarray, b: np.ndarray, volume: np.ndarray, form: str | None,
                  coefficient: float, shear_modulus: float, density: float, wave_speed: float):
         self.gamma, self.form = gamma, form
+        self._gamma_row = np.ascontiguousarray(gamma[:, None, :])          # (n_el, 1, 4)
         bb = np.einsum("eaj,eaj->e", b, b)
         c = 0.0 if form is None else coefficient
         if form == "stiffness":
@@ -54,7 +55,7 @@ class HourglassControl:
 
     def amplitudes(self, w_cells: np.ndarray) -> np.ndarray:
         """``q = γ · w`` for nodal vectors ``w_cells (n_el, 4, 2)``: returns ``(n_el, 2)``."""
-        return np.einsum("ea,eai->ei", self.gamma, w_cells)
+        return (self._gamma_row @ w_cells)[:, 0]
 
     def force(self, u_cells: np.ndarray, v_cells: np.ndarray) -> tuple[np.ndarray, float, float]:
         """Element forces ``(n_el, 4, 2)``, stored energy (J) and dissipated power (W)."""
@@ -62,8 +63,8 @@ class HourglassControl:
         q = self.amplitudes(u_cells if stiff else v_cells)
         Q = self.kappa[:, None] * q                                       # (n_el, 2)
         f = self.gamma[:, :, None] * Q[:, None, :]
-        energy = 0.5 * float(np.einsum("ei,ei->", Q, q)) if stiff else 0.0
-        power = 0.0 if stiff else float(np.einsum("ei,ei->", Q, q))
+        work = float(np.vdot(Q, q))
+        energy, power = (0.5 * work, 0.0) if stiff else (0.0, work)
         return f, energy, power
 
     def matrix(self) -> np.ndarray:

@@ -78,8 +78,8 @@ def reference_geometry(coordinates: np.ndarray, shape_gradients: np.ndarray,
 
 def in_plane_deformation_gradient(gradients: np.ndarray, u_cells: np.ndarray) -> np.ndarray:
     """``F = I + Σ_a u_a ⊗ ∇₀N_a``: ``(n_el, n_qp, n_en, 2)``, ``(n_el, n_en, 2)`` →
-    ``(n_el, n_qp, 2, 2)``."""
-    F = np.einsum("eai,eqaj->eqij", u_cells, gradients)
+    ``(n_el, n_qp, 2, 2)`` (a batched ``uᵀ G`` product)."""
+    F = np.swapaxes(u_cells, 1, 2)[:, None] @ gradients
     F[..., 0, 0] += 1.0
     F[..., 1, 1] += 1.0
     return F

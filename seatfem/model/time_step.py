@@ -26,11 +26,11 @@ import numpy as np
 
 def quad_time_steps(x: np.ndarray, wave_speed: np.ndarray) -> np.ndarray:
     """``Δt (n_el,)`` of one-point quadrilaterals with corners ``x (n_el, 4, 2)``."""
-    X, Y = x[..., 0], x[..., 1]
-    area = 0.5 * ((X[:, 2] - X[:, 0]) * (Y[:, 3] - Y[:, 1]) - (X[:, 3] - X[:, 1]) * (Y[:, 2] - Y[:, 0]))
-    b1 = np.roll(Y, -1, axis=1) - np.roll(Y, 1, axis=1)
-    b2 = np.roll(X, 1, axis=1) - np.roll(X, -1, axis=1)
-    bb = (b1 * b1 + b2 * b2).sum(axis=1) / (2.0 * area) ** 2
+    dx13, dy13 = x[:, 2, 0] - x[:, 0, 0], x[:, 2, 1] - x[:, 0, 1]      # diagonal 1 → 3
+    dx24, dy24 = x[:, 3, 0] - x[:, 1, 0], x[:, 3, 1] - x[:, 1, 1]      # diagonal 2 → 4
+    area = 0.5 * (dx13 * dy24 - dx24 * dy13)
+    # b·b = 2 (|d13|² + |d24|²) / (2A)²: each b entry is ± a diagonal component over 2A
+    bb = 2.0 * (dx13**2 + dy13**2 + dx24**2 + dy24**2) / (2.0 * area) ** 2
     return 1.0 / (wave_speed * np.sqrt(bb))
 
 

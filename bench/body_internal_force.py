@@ -1,0 +1,69 @@
+"""Cost of ``Body.internal_force`` — the explicit solver's hot path — per element and call.
+
+A SAF 6060 (elastic hyperfoam) block of Quad4R elements with stiffness hourglass control, at a
+random compressed state with a random velocity. Timed: the whole ``internal_force`` with bulk
+viscosity on and off, and, for the breakdown, the material's ``first_piola_kirchhoff`` alone on
+the same deformation gradients. Median of ``--repeats`` calls; the last line is JSON.
+
+Run: ``python bench/body_internal_force.py [--elements 10000,50000] [--repeats 20]``
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+from seatfem.elements import Quad4R
+from seatfem.mesh import rectangle
+from seatfem.model.body import Body
+from seatfem.model.kinematics import in_plane_deformation_gradient, plane_strain
+from seatfem.verification.elements import saf6060_elastic
+
+
+def median_time(fun, repeats: int) -> float:
+    fun()
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fun()
+        times.append(time.perf_counter() - start)
+    return float(np.median(times))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--elements", default="10000,50000")
+    parser.add_argument("--repeats", type=int, default=20)
+    args = parser.parse_args()
+    figures = {}
+    rng = np.random.default_rng(0)
+    for n in (int(k) for k in args.elements.split(",")):
+        nx = int(round(np.sqrt(n * 5.0)))
+        ny = max(1, n // nx)
+        mesh = rectangle(0.5, 0.1, nx, ny)
+        h = 0.1 / ny
+        u = np.column_stack([0.1 * mesh.points[:, 0], -0.3 * mesh.points[:, 1]])
+        u += 0.02 * h * rng.standard_normal(u.shape)
+        v = 0.01 * rng.standard_normal(u.shape)
+        with_bv = Body(mesh, "block", Quad4R(), saf6060_elastic())
+        without = Body(mesh, "block", Quad4R(), saf6060_elastic(), bulk_viscosity=None)
+        state = with_bv.initial_state()
+        F = plane_strain(in_plane_deformation_gradient(with_bv.gradients, u[with_bv.cells]))
+        t_on = median_time(lambda: with_bv.internal_force(u, v, 1e-5, state), args.repeats)
+        t_off = median_time(lambda: without.internal_force(u, v, 1e-5, state), args.repeats)
+        t_mat = median_time(lambda: with_bv.material.first_piola_kirchhoff(F), args.repeats)
+        n_el = with_bv.n_elements
+        print(f"{n_el} Quad4R elements: internal_force {1e6 * t_on / n_el:.3f} µs/element with "
+              f"bulk viscosity, {1e6 * t_off / n_el:.3f} without; material stress alone "
+              f"{1e6 * t_mat / n_el:.3f} µs/element")
+        figures[f"{n_el}_us_per_element_bulk_viscosity"] = 1e6 * t_on / n_el
+        figures[f"{n_el}_us_per_element_no_bulk_viscosity"] = 1e6 * t_off / n_el
+        figures[f"{n_el}_us_per_element_material_only"] = 1e6 * t_mat / n_el
+    print(json.dumps(figures))
+
+
+if __name__ == "__main__":
+    main()
