@@ -193,8 +193,20 @@ def model_mesh_figure(path: str | Path, scene: PaperScene | None = None,
         p.add_mesh(face, color=_BONE, lighting=False)
         p.add_mesh(face.extract_feature_edges(boundary_edges=True, feature_edges=False,
                                               manifold_edges=False), color="black", line_width=2)
+    markers = [(x, scene.cushion_top_y, "#6a3d9a") for x in scene.sensor_x.values()]
+    markers += [(*scene.it_centre, "black"), (*scene.femur_reference_point, "black")]
+    for x, y, colour in markers:
+        p.add_points(np.array([[x, y, 2e-4]]), color=colour, point_size=14, render_points_as_spheres=True)
+    top, (x_it, y_it), (x_f, y_f) = scene.cushion_top_y, scene.it_centre, scene.femur_reference_point
+    labels = [((x, top - 0.016), f"{name}", "#6a3d9a") for name, x in scene.sensor_x.items()]
+    labels += [((x_it, y_it + 0.024), f"IT, {scene.it_mass_kg:g} kg", "black"),
+               ((x_f, y_f + 0.032), f"femur, {scene.femur_mass_kg:g} kg", "black")]
+    for (x, y), text, colour in labels:
+        p.add_point_labels(np.array([[x, y, 3e-4]]), [text], show_points=False, font_size=22, bold=True,
+                           text_color=colour, shape=None, always_visible=True,
+                           justification_horizontal="center")
     counts = ", ".join(f"{b.part} {b.n_cells} {b.cell_type}" for b in mesh.blocks)
-    p.add_text(f"Mesh of the seat scene: cushion (blue), muscle (salmon), rigid bones (grey)",
+    p.add_text("Seat scene mesh: cushion, muscle, rigid bones (grey) with their masses, sensors A B C",
                position="upper_edge", font_size=14, color="black")
     p.add_text(f"{mesh.n_points} nodes, {mesh.n_cells} cells ({counts}); element size "
                f"{sizes['far'] * _MM:g} mm far, {sizes['contact'] * _MM:g} mm along the contact zone, "
