@@ -148,3 +148,9 @@ def test_helpers(scene):
     # the rear and thigh lines touch the buttock arc: radius ⟂ line at the tangent points
     for tangent, other in ((o.rear_tangent, o.rear_top), (o.front_tangent, o.knee_bottom)):
         assert np.dot(tangent - o.buttock_centre, other - tangent) == pytest.approx(0.0, abs=1e-14)
+
+
+def test_meshing_prints_nothing(scene, capfd):
+    scene.build_mesh(mesh_size=0.03, element="tri")
+    out, err = capfd.readouterr()
+    assert out == "" and err == ""
