@@ -21,7 +21,6 @@ nodes, ``(n_points, 2)``; :meth:`PenaltyContact.tangent` returns ``K = ∂f/∂x
 from __future__ import annotations
 
 import warnings
-from dataclasses import fields, replace
 
 import numpy as np
 import scipy.sparse as sp
@@ -66,9 +65,14 @@ class PenaltyContact:
         Tributary lengths ℓ in m given directly (instead of ``slave_edges``), e.g. for a single
         node; they also serve as the element size of the penetration warning.
     search_distance : float, optional
-        Largest gap that is searched, m; default twice the longest slave or master edge.
+        Largest distance from the master that is searched, m; default the longest slave or
+        master edge (a penetration beyond half an element already warns).
     reuse_distance : float, optional
         Node motion that triggers a new search, m; default a quarter of the shortest edge.
+    damping : float or (k,) array, optional
+        Normal contact damping c, Pa per (m/s) of gap closing rate (default 0). It damps the
+        chatter of an undamped penalty spring in explicit runs; see
+        :func:`seatfem.contact.stiffness.critical_damping`. It never pulls the surfaces together.
     warn_penetration : bool
         Warn (:class:`PenetrationWarning`, once per node) when a penetration exceeds half the
         slave element size.
@@ -77,7 +81,7 @@ class PenaltyContact:
     def __init__(self, slave_nodes, master_edges, reference_points, thickness: float, penalty,
                  friction: float = 0.5, *, tangential_penalty=None, slave_edges=None, tributary=None,
                  search_distance: float | None = None, reuse_distance: float | None = None,
-                 warn_penetration: bool = True):
+                 damping=0.0, warn_penetration: bool = True):
         points = np.asarray(reference_points, dtype=float)
         self.slave_nodes = np.asarray(slave_nodes, dtype=np.int64).ravel()
         if self.slave_nodes.size == 0:
@@ -104,13 +108,17 @@ class PenaltyContact:
             self.element_size = self.tributary.copy()
         self.k_normal = self.penalty * self.tributary * self.thickness          # N/m
         self.k_tangent = self.tangential_penalty * self.tributary * self.thickness
+        damping = np.broadcast_to(np.asarray(damping, dtype=float), (k,))
+        if np.any(~np.isfinite(damping)) or np.any(damping < 0.0):
+            raise InputError(f"damping = {float(damping.min())!r} is not allowed: must be >= 0")
+        self.c_normal = damping * self.tributary * self.thickness                # N s/m
         self.n_points = points.shape[0]
         self._reference_arc = self.surface.arc_length(points)[:2]
         master_length = np.linalg.norm(points[self.master_edges[:, 1]]
                                        - points[self.master_edges[:, 0]], axis=1)
         longest = max(float(master_length.max()), float(self.element_size.max()))
         shortest = min(float(master_length.min()), float(self.element_size.min()))
-        self.search_distance = (2.0 * longest if search_distance is None
+        self.search_distance = (longest if search_distance is None
                                 else check_range("search_distance", search_distance, 0.0,
                                                  low_open=True))
         reuse = (0.25 * shortest if reuse_distance is None
@@ -134,13 +142,13 @@ class PenaltyContact:
         ``x`` are the current positions ``(n_points, 2)``; ``state`` is not changed.
         ``time`` and ``step`` only label penetration warnings.
         """
-        f, _, trial = self._evaluate(x, state, with_tangent=False, time=time, step=step)
+        f, _, trial = self._evaluate(x, dt, state, with_tangent=False, time=time, step=step)
         return f, trial
 
     def tangent(self, x: np.ndarray, dt: float, state: ContactState, *, time: float | None = None,
                 step: int | None = None) -> tuple[np.ndarray, sp.csr_matrix, ContactState]:
         """``(f, K, trial_state)`` with the consistent ``K = ∂f/∂x``, CSR ``(2n, 2n)``."""
-        return self._evaluate(x, state, with_tangent=True, time=time, step=step)
+        return self._evaluate(x, dt, state, with_tangent=True, time=time, step=step)
 
     def report(self, x: np.ndarray, state: ContactState) -> ContactReport:
         """Per-slave-node pressure, shear, status, gap, slip and the totals of ``state``.
@@ -157,105 +165,109 @@ class PenaltyContact:
                              float(state.dissipation.sum()))
 
     # -- the work -------------------------------------------------------------------------------
-    def _evaluate(self, x, state, with_tangent, time=None, step=None):
+    def _evaluate(self, x, dt, state, with_tangent, time=None, step=None):
         x = np.asarray(x, dtype=float)
-        k = self.slave_nodes.size
-        seg, xi_raw, distance = closest_segment(x, self.master_edges, self.slave_nodes,
-                                                self.search.candidates(x))
+        seg, xi_raw, distance, line_gap = closest_segment(x, self.master_edges, self.slave_nodes,
+                                                          self.search.candidates(x))
         near = distance <= self.search_distance
         inside = near & (xi_raw >= 0.0) & (xi_raw <= 1.0)
         at_start, at_end = near & (xi_raw < 0.0), near & (xi_raw > 1.0)
         neighbour = np.where(at_start, self.surface.previous[seg], self.surface.next[seg])
         vertex = (at_start | at_end) & (neighbour >= 0)   # open chain ends: no contact
-
-        gap = np.full(k, np.inf)
-        F_N, F_T = np.zeros(k), np.zeros(k)
-        new_segment, new_xi = np.full(k, -1, dtype=np.int64), np.zeros(k)
-        slip, dissipation = state.slip.copy(), state.dissipation.copy()
-        status = np.full(k, OPEN, dtype=np.int8)
-        slave_force = np.zeros((k, 2))
-        dofs_list, f_list, K_list = [], [], []
-
-        # --- inside a segment: normal + friction --------------------------------------------
-        i = np.flatnonzero(inside)
-        edges = self.master_edges[seg[i]]
-        kin = segment_pair(x[self.slave_nodes[i]], x[edges[:, 0]], x[edges[:, 1]], with_tangent)
-        gap[i] = kin.gap
-        touching = kin.gap < 0.0
-        j = i[touching]
-        if j.size:
-            kin = _select(kin, touching)
-            fn = self.k_normal[j] * (-kin.gap)
-            stick_xi = self._stick_points(state, j, seg[j], kin.xi)
-            result = return_mapping(fn, kin.xi, stick_xi, kin.length, self.k_tangent[j],
-                                    self.friction)
-            f6 = pair_forces(kin, fn, result, self.k_tangent[j])
-            F_N[j], F_T[j] = fn, result.tangential_force
-            new_segment[j], new_xi[j] = seg[j], result.stick_xi
-            status[j] = np.where(result.slipping, SLIP, STICK)
-            slip[j] += result.slip_increment
-            dissipation[j] += np.abs(result.tangential_force) * result.slip_increment
-            slave_force[j] = f6[:, :2]
-            edges = self.master_edges[seg[j]]
-            dofs_list.append(pair_dofs(np.column_stack([self.slave_nodes[j], edges])))
-            f_list.append(f6)
-            if with_tangent:
-                K_list.append(pair_tangent(kin, fn, self.k_normal[j], result, self.k_tangent[j],
-                                           self.friction))
-
-        # --- at a vertex (behind a concave corner): normal only, point to point -------------
+        out = _Pairs(self.slave_nodes.size, state)
+        # an open node remembers its foot point: if it touches in the next call, that is where
+        # it entered, and its stick point starts there (friction acts in the first contact step)
+        out.gap[inside] = line_gap[inside]
+        out.segment[inside], out.stick_xi[inside] = seg[inside], xi_raw[inside]
+        self._segment_pairs(x, dt, state, np.flatnonzero(inside & (line_gap < 0.0)), seg, out,
+                            with_tangent)
         v = np.flatnonzero(vertex)
         if v.size:
-            self._vertex_contact(x, v, seg[v], at_start[v], neighbour[v], state, with_tangent,
-                                 gap, F_N, new_segment, new_xi, status, slave_force,
-                                 dofs_list, f_list, K_list)
-
+            self._vertex_pairs(x, dt, state, v, seg[v], at_start[v], neighbour[v], out,
+                               with_tangent)
         if self.warn_penetration:
-            self._check_penetration(gap, time, step)
+            self._check_penetration(out.gap, time, step)
         length, arc, _ = self.surface.arc_length(x)
-        trial = ContactState(new_segment, new_xi, slip, dissipation, status, gap, F_N, F_T,
-                             slave_force, length, arc)
-        dofs = np.concatenate(dofs_list) if dofs_list else np.zeros((0, 6), dtype=np.int64)
-        forces = np.concatenate(f_list) if f_list else np.zeros((0, 6))
-        f = scatter_forces(self.n_points, dofs, forces)
+        trial = ContactState(out.segment, out.stick_xi, out.slip, out.dissipation, out.status,
+                             out.gap, out.normal, out.tangential, out.slave_force, length, arc,
+                             out.damping_work)
+        f = scatter_forces(self.n_points, *out.stacked_forces())
         if not with_tangent:
             return f, None, trial
-        blocks = np.concatenate(K_list) if K_list else np.zeros((0, 6, 6))
-        return f, scatter_matrix(self.n_points, dofs, blocks), trial
+        return f, scatter_matrix(self.n_points, out.stacked_dofs(), out.stacked_blocks()), trial
 
-    def _vertex_contact(self, x, v, seg, at_start, neighbour, state, with_tangent, gap, F_N,
-                        new_segment, new_xi, status, slave_force, dofs_list, f_list, K_list):
+    def _normal_force(self, j, gap, dt, state):
+        """Normal force ``F_N = k_N(−g) − c ġ ≥ 0`` of touching pairs ``j`` and ``∂F_N/∂(−g)``.
+
+        The gap rate is the backward difference ``(g − g_prev)/dt`` from the previous call
+        (zero for a new contact or ``dt = 0``). Returns F_N, the effective stiffness (N/m) and
+        the damping force (N), all ``(p,)``.
+        """
+        k_eff = self.k_normal[j].copy()
+        damping_force = np.zeros(j.size)
+        if dt > 0.0 and np.any(self.c_normal > 0.0):
+            previous = state.gap[j]
+            known = np.isfinite(previous)
+            rate = np.where(known, (gap - np.where(known, previous, 0.0)) / dt, 0.0)
+            damping_force = -self.c_normal[j] * rate
+            k_eff = k_eff + np.where(known, self.c_normal[j] / dt, 0.0)
+        fn = self.k_normal[j] * (-gap) + damping_force
+        pulling = fn < 0.0                               # damping may not pull the surfaces
+        return np.where(pulling, 0.0, fn), np.where(pulling, 0.0, k_eff), \
+            np.where(pulling, 0.0, damping_force)
+
+    def _segment_pairs(self, x, dt, state, j, seg, out, with_tangent):
+        """Pairs ``j`` that touch inside a segment: normal force and friction."""
+        if not j.size:
+            return
+        edges = self.master_edges[seg[j]]
+        kin = segment_pair(x[self.slave_nodes[j]], x[edges[:, 0]], x[edges[:, 1]], with_tangent)
+        out.gap[j] = kin.gap
+        fn, k_eff, damping_force = self._normal_force(j, kin.gap, dt, state)
+        stick_xi = self._stick_points(state, j, seg[j], kin.xi)
+        result = return_mapping(fn, kin.xi, stick_xi, kin.length, self.k_tangent[j],
+                                self.friction)
+        f6 = pair_forces(kin, fn, result, self.k_tangent[j])
+        out.normal[j], out.tangential[j] = fn, result.tangential_force
+        out.segment[j], out.stick_xi[j] = seg[j], result.stick_xi
+        out.status[j] = np.where(result.slipping, SLIP, STICK)
+        out.slip[j] += result.slip_increment
+        out.dissipation[j] += np.abs(result.tangential_force) * result.slip_increment
+        closing = np.where(np.isfinite(state.gap[j]), state.gap[j] - kin.gap, 0.0)
+        out.damping_work[j] += damping_force * closing
+        blocks = (pair_tangent(kin, fn, k_eff, result, self.k_tangent[j], self.friction)
+                  if with_tangent else None)
+        out.add(j, np.column_stack([self.slave_nodes[j], self.master_edges[seg[j]]]), f6, blocks)
+
+    def _vertex_pairs(self, x, dt, state, v, seg, at_start, neighbour, out, with_tangent):
         """Point-to-point pairs at vertices; frictionless, the stick point is carried along."""
         edges = self.master_edges[seg]
         slot = np.where(at_start, 1, 2)
         xv = x[np.where(at_start, edges[:, 0], edges[:, 1])]
         xs = x[self.slave_nodes[v]]
-        n_here = _unit_normals(x, edges)
-        n_there = _unit_normals(x, self.master_edges[neighbour])
-        sign = np.where(np.einsum("pi,pi->p", xs - xv, n_here + n_there) < 0.0, -1.0, 1.0)
-        g, normal, d_gap, h_gap = vertex_pair(xs, xv, sign, slot, with_tangent)
-        gap[v] = g
+        pseudo_normal = _unit_normals(x, edges) + _unit_normals(x, self.master_edges[neighbour])
+        sign = np.where(np.einsum("pi,pi->p", xs - xv, pseudo_normal) < 0.0, -1.0, 1.0)
+        g, _, d_gap, h_gap = vertex_pair(xs, xv, sign, slot, with_tangent)
+        out.gap[v] = g
         touching = g < 0.0
-        if not np.any(touching):
-            return
         w = v[touching]
-        fn = self.k_normal[w] * (-g[touching])
-        F_N[w] = fn
-        new_segment[w], new_xi[w] = state.segment[w], state.stick_xi[w]
-        status[w] = SLIP
-        f6 = fn[:, None] * d_gap[touching]
-        slave_force[w] = f6[:, :2]
-        dofs_list.append(pair_dofs(np.column_stack([self.slave_nodes[w], edges[touching]])))
-        f_list.append(f6)
-        if with_tangent:
-            dg = d_gap[touching]
-            K_list.append(-self.k_normal[w][:, None, None] * dg[:, :, None] * dg[:, None, :]
-                          + fn[:, None, None] * h_gap[touching])
+        if not w.size:
+            return
+        fn, k_eff, _ = self._normal_force(w, g[touching], dt, state)
+        out.normal[w] = fn
+        out.segment[w], out.stick_xi[w] = state.segment[w], state.stick_xi[w]
+        out.status[w] = SLIP
+        dg = d_gap[touching]
+        blocks = (-k_eff[:, None, None] * dg[:, :, None] * dg[:, None, :]
+                  + fn[:, None, None] * h_gap[touching]) if with_tangent else None
+        out.add(w, np.column_stack([self.slave_nodes[w], edges[touching]]), fn[:, None] * dg,
+                blocks)
 
     def _stick_points(self, state, j, seg, xi) -> np.ndarray:
         """Stick point ξ₀ of pairs ``j`` expressed on their current segments ``seg`` (p,).
 
-        A new contact sticks where it touches (ξ₀ = ξ). A stick point left on another segment of
+        A new contact sticks at the foot point it had in the previous call (where it entered),
+        or where it touches if it had none (ξ₀ = ξ). A stick point left on another segment of
         the same chain is carried over by arc length, measured in the configuration of the call
         that made ``state`` (so ξ₀ is a constant of this call), the short way round a closed
         loop; on another chain the contact starts afresh.
@@ -296,7 +308,34 @@ def _unit_normals(x: np.ndarray, edges: np.ndarray) -> np.ndarray:
     return np.stack([t[:, 1], -t[:, 0]], axis=1) / np.hypot(t[:, 0], t[:, 1])[:, None]
 
 
-def _select(kin, mask):
-    """The pairs of ``kin`` where ``mask`` is True."""
-    return replace(kin, **{f.name: (getattr(kin, f.name)[mask] if getattr(kin, f.name) is not None
-                                    else None) for f in fields(kin)})
+class _Pairs:
+    """Per-slave results of one call and the pair blocks to scatter, filled pair group by group."""
+
+    def __init__(self, k: int, state: ContactState):
+        self.gap = np.full(k, np.inf)
+        self.normal, self.tangential = np.zeros(k), np.zeros(k)
+        self.segment = np.full(k, -1, dtype=np.int64)
+        self.stick_xi = np.zeros(k)
+        self.slip, self.dissipation = state.slip.copy(), state.dissipation.copy()
+        self.damping_work = state.damping_work.copy()
+        self.status = np.full(k, OPEN, dtype=np.int8)
+        self.slave_force = np.zeros((k, 2))
+        self._dofs, self._forces, self._blocks = [], [], []
+
+    def add(self, slaves: np.ndarray, nodes: np.ndarray, forces: np.ndarray, blocks) -> None:
+        """Pairs of slave indices ``slaves`` (p,), nodes (p, 3), forces (p, 6), blocks (p, 6, 6)."""
+        self.slave_force[slaves] = forces[:, :2]
+        self._dofs.append(pair_dofs(nodes))
+        self._forces.append(forces)
+        if blocks is not None:
+            self._blocks.append(blocks)
+
+    def stacked_dofs(self) -> np.ndarray:
+        return np.concatenate(self._dofs) if self._dofs else np.zeros((0, 6), dtype=np.int64)
+
+    def stacked_forces(self) -> tuple[np.ndarray, np.ndarray]:
+        forces = np.concatenate(self._forces) if self._forces else np.zeros((0, 6))
+        return self.stacked_dofs(), forces
+
+    def stacked_blocks(self) -> np.ndarray:
+        return np.concatenate(self._blocks) if self._blocks else np.zeros((0, 6, 6))

@@ -80,38 +80,54 @@ class SegmentSearch:
             saturated = np.isfinite(dist[:, -1]) & (width < m)
             rows = rows[saturated]
             width = min(2 * width, m)
+        # a segment that has the slave node as an end is no partner of it
+        own = (self.edges[np.minimum(found, m - 1)] == self.slave_nodes[:, None, None]).any(axis=2)
+        found[own] = m
+        found = np.sort(found, axis=1)
         keep = np.any(found < m, axis=0)
         return found[:, keep] if np.any(keep) else found[:, :1]
 
 
 def closest_segment(x: np.ndarray, edges: np.ndarray, slave_nodes: np.ndarray,
-                    candidates: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                    candidates: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Nearest of the candidate segments of each slave node (closest-point projection).
 
     Each candidate is projected on, ``ξ = (x_s − x_1)·t/L²``, the foot clamped to the segment,
-    and the candidate with the nearest foot wins. A segment that has the slave node as an end
-    is skipped.
+    and the candidate with the nearest foot wins.
 
     Parameters
     ----------
     x : (n_points, 2) positions; edges : (m, 2); slave_nodes : (k,);
-    candidates : (k, c) segment indices, ``m`` for none.
+    candidates : (k, c) segment indices, ``m`` for none (:meth:`SegmentSearch.candidates`).
 
     Returns
     -------
-    segment : (k,) nearest segment; xi : (k,) its *unclamped* ξ (outside [0, 1] where the
-    nearest point is a vertex); distance : (k,) m (``inf`` where no candidate).
+    segment : (k,) nearest segment (0 where there is none); xi : (k,) its *unclamped* ξ (outside [0, 1] where the
+    nearest point is a vertex); distance : (k,) m (``inf`` where no candidate); normal_gap :
+    (k,) ``(x_s − x_1)·n`` on that segment's line (the gap where 0 ≤ ξ ≤ 1).
     """
-    m = edges.shape[0]
-    valid = candidates < m
-    seg = np.where(valid, candidates, 0)
-    a, b = x[edges[seg, 0]], x[edges[seg, 1]]
-    t, d = b - a, x[slave_nodes][:, None, :] - a
-    xi = np.einsum("kci,kci->kc", d, t) / np.einsum("kci,kci->kc", t, t)
-    r = d - np.clip(xi, 0.0, 1.0)[..., None] * t
-    dist2 = np.einsum("kci,kci->kc", r, r)
-    own = (edges[seg] == slave_nodes[:, None, None]).any(axis=2)
-    dist2 = np.where(valid & ~own, dist2, np.inf)
+    a = x[edges[:, 0]]
+    t = x[edges[:, 1]] - a
+    inv_L2 = 1.0 / (t[:, 0] ** 2 + t[:, 1] ** 2)
+    # one padding segment for the "none" entries, far away
+    a = np.vstack([a, [np.inf, np.inf]])
+    t = np.vstack([t, [0.0, 0.0]])
+    inv_L2 = np.append(inv_L2, 0.0)
+    xs = x[slave_nodes]
+    with np.errstate(invalid="ignore"):                         # padding: inf − inf, inf · 0
+        dx = xs[:, None, 0] - a[candidates, 0]                  # (k, c)
+        dy = xs[:, None, 1] - a[candidates, 1]
+        tx, ty = t[candidates, 0], t[candidates, 1]
+        xi = (dx * tx + dy * ty) * inv_L2[candidates]
+        clamped = np.clip(xi, 0.0, 1.0)
+        rx, ry = dx - clamped * tx, dy - clamped * ty
+        dist2 = rx * rx + ry * ry
+    dist2[~np.isfinite(dist2)] = np.inf
     best = np.argmin(dist2, axis=1)
     rows = np.arange(candidates.shape[0])
-    return seg[rows, best], xi[rows, best], np.sqrt(dist2[rows, best])
+    distance = np.sqrt(dist2[rows, best])
+    segment = np.where(np.isfinite(distance), candidates[rows, best], 0)   # 0: any valid index
+    length = np.sqrt(1.0 / np.where(inv_L2[segment] > 0, inv_L2[segment], np.inf))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        gap = (dx[rows, best] * ty[rows, best] - dy[rows, best] * tx[rows, best]) / length
+    return segment, xi[rows, best], distance, gap

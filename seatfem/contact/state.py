@@ -24,7 +24,8 @@ class ContactState:
     """History of a penalty contact after one call, every array ``(k,)`` over the slave nodes.
 
     ``segment`` and ``stick_xi`` locate the stick point (segment index and master coordinate
-    ξ₀, −1 where there is none); ``slip`` and ``dissipation`` accumulate the slip distance (m)
+    ξ₀; for an open node near the master its foot point, where a contact would start; −1 where
+    there is none); ``slip`` and ``dissipation`` accumulate the slip distance (m)
     and the frictional work (J). The other arrays record the call that made the state, so that
     :meth:`PenaltyContact.report` can show it: status (``ContactStatus`` values), normal gap
     (m, ``inf`` when no segment is near), normal and tangential force (N) and the force vector
@@ -32,6 +33,7 @@ class ContactState:
     the segment lengths and the arc length at each segment's start in that call's configuration:
     a stick point that the slave leaves behind on another segment is carried over to the new
     segment with them, so the carry-over is a constant of the next call (and its tangent exact).
+    ``damping_work`` (k,) J accumulates the work done by the normal contact damping.
     """
 
     segment: np.ndarray
@@ -45,6 +47,7 @@ class ContactState:
     slave_force: np.ndarray
     master_length: np.ndarray
     master_arc: np.ndarray
+    damping_work: np.ndarray
 
     @classmethod
     def empty(cls, k: int, master_length: np.ndarray, master_arc: np.ndarray) -> "ContactState":
@@ -52,7 +55,7 @@ class ContactState:
         zeros = np.zeros(k)
         return cls(np.full(k, -1, dtype=np.int64), np.zeros(k), zeros, zeros,
                    np.zeros(k, dtype=np.int8), np.full(k, np.inf), zeros, zeros, np.zeros((k, 2)),
-                   master_length, master_arc)
+                   master_length, master_arc, np.zeros(k))
 
 
 @dataclass(frozen=True)

@@ -70,3 +70,23 @@ def penalty_time_step(element_time_step: float, nodal_stiffness, slave_mass,
     inv_master = 1.0 / np.asarray(master_mass, dtype=float)
     omega2 = (2.0 / dt_e) ** 2 + float(np.max(k * (1.0 / m_s + inv_master), initial=0.0))
     return float(2.0 / np.sqrt(omega2))
+
+
+def critical_damping(penalty: float, areal_mass: float, ratio: float = 1.0) -> float:
+    """Contact damping c (Pa·s/m) that gives damping ``ratio`` ζ to a node on its penalty spring.
+
+    A slave node of mass ``m = ρ_A ℓ h`` on the spring ``k = ε ℓ h`` is critically damped by
+    ``c ℓ h = 2√(k m)``, i.e. ``c = 2 ζ √(ε ρ_A)`` per unit contact area, independent of ℓ h.
+
+    Parameters
+    ----------
+    penalty : ε, Pa/m.  areal_mass : ρ_A, kg/m² (the slave node's lumped mass per tributary
+    area ℓ h).  ratio : ζ ≥ 0.
+
+    >>> critical_damping(1.0e6, 1.0, ratio=0.5)
+    1000.0
+    """
+    eps = check_range("penalty", penalty, 0.0, low_open=True)
+    rho = check_range("areal_mass", areal_mass, 0.0, low_open=True)
+    zeta = check_range("ratio", ratio, 0.0)
+    return float(2.0 * zeta * np.sqrt(eps * rho))

@@ -118,8 +118,8 @@ class PenaltyTie:
 def _project(points, slave_nodes, edges, limit):
     """Closest segment, α, β (both unclamped) and distance of each tied node, (k,) each."""
     search = SegmentSearch(edges, slave_nodes, search_distance=limit, reuse_distance=0.0)
-    segment, alpha, distance = closest_segment(points, edges, slave_nodes,
-                                               search.candidates(points))
+    segment, alpha, distance, _ = closest_segment(points, edges, slave_nodes,
+                                                  search.candidates(points))
     t = points[edges[segment, 1]] - points[edges[segment, 0]]
     d = points[slave_nodes] - points[edges[segment, 0]]
     beta = np.einsum("ki,ki->k", d, t @ _R.T) / np.einsum("ki,ki->k", t, t)

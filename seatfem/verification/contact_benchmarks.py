@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from seatfem.contact import PenaltyContact
+from seatfem.contact.stiffness import critical_damping
 from seatfem.elements import Quad4
 from seatfem.materials import LinearElastic
 from seatfem.mesh import CellBlock, Mesh, rectangle
@@ -29,7 +30,7 @@ G = 9.81
 
 def block_on_floor(width: float, height: float, nx: int, ny: int, *, floor_width: float | None = None,
                    floor_nx: int | None = None) -> Mesh:
-    """A ``block`` part resting on a one-element-thick ``floor`` part, one mesh.
+    """A ``block`` part resting on a one-element-thick ``floor`` part (as thick as the block).
 
     The floor spans ``floor_width`` (default 3 × width) centred under the block, its top at y = 0.
     Node sets and side sets of both parts are kept with a part prefix (``block_bottom``,
@@ -37,8 +38,8 @@ def block_on_floor(width: float, height: float, nx: int, ny: int, *, floor_width
     """
     floor_width = 3.0 * width if floor_width is None else floor_width
     floor_nx = 3 * nx if floor_nx is None else floor_nx
-    floor = rectangle(floor_width, 0.1 * height, floor_nx, 1, origin=(-0.5 * floor_width + 0.5 * width,
-                                                                      -0.1 * height), part="floor")
+    floor = rectangle(floor_width, height, floor_nx, 1,
+                      origin=(-0.5 * floor_width + 0.5 * width, -height), part="floor")
     block = rectangle(width, height, nx, ny, part="block")
     offset = floor.n_points
     blocks = [CellBlock(floor.blocks[0].cell_type, floor.blocks[0].cells, "floor"),
@@ -50,10 +51,12 @@ def block_on_floor(width: float, height: float, nx: int, ny: int, *, floor_width
     return Mesh(np.vstack([floor.points, block.points]), blocks, node_sets, side_sets)
 
 
-def floor_contact(mesh: Mesh, penalty: float, friction: float) -> PenaltyContact:
+def floor_contact(mesh: Mesh, penalty: float, friction: float, damping: float = 0.0
+                  ) -> PenaltyContact:
     """Block bottom (slave) against the floor top (master)."""
     return PenaltyContact(mesh.node_sets["block_bottom"], mesh.side_sets["floor_top"], mesh.points,
-                          1.0, penalty, friction, slave_edges=mesh.side_sets["block_bottom"])
+                          1.0, penalty, friction, slave_edges=mesh.side_sets["block_bottom"],
+                          damping=damping)
 
 
 def contact_patch_test():
@@ -85,4 +88,82 @@ def contact_patch_test():
                                   "small-strain (Hencky differs by O(strain) = 1e-5)")
 
 
-PROBLEMS = [contact_patch_test]
+
+def _node_dofs(model: Model, nodes: np.ndarray, component: int) -> np.ndarray:
+    """Generalised dofs of ``nodes`` (free, non-rigid) along ``component``, (k,)."""
+    position = np.searchsorted(model.dofs.free_nodes, nodes)
+    return 2 * position + component
+
+
+def sliding_block_model(friction: float, gravity=(0.0, -G), nx: int = 10, height: float = 0.02,
+                        damping_ratio: float = 0.2):
+    """A 0.2 m × ``height`` stiff block (1000 kg/m³) on a fixed floor, for explicit runs.
+
+    The contact springs get ``damping_ratio`` of critical damping: undamped, the micron-deep
+    penalty contact under the vibrating block chatters (nodes open and close every few steps).
+
+    Returns (model, contact, block nodes, q0): ``q0`` sinks the block by its static penetration
+    ``m g_n / (ε W)`` so that the run starts near equilibrium in the normal direction.
+    """
+    E, nu, rho, width = 1.0e7, 0.3, 1000.0, 0.2
+    mesh = block_on_floor(width, height, nx, 1, floor_nx=nx + 2, floor_width=width * (1 + 2 / nx))
+    material = LinearElastic(E, nu, rho)
+    M = material.bulk_modulus + 4.0 * material.shear_modulus / 3.0
+    penalty = M / height
+    damping = critical_damping(penalty, rho * height / 2.0, ratio=damping_ratio)
+    contact = floor_contact(mesh, penalty, friction, damping)
+    # the floor is fixed: a heavy material keeps its elements and nodes from limiting the step
+    heavy = LinearElastic(E, nu, 1.0e3 * rho)
+    bodies = [Body(mesh, "block", Quad4(), material), Body(mesh, "floor", Quad4(), heavy)]
+    floor_nodes = mesh.part_nodes("floor")
+    model = Model(mesh, bodies, contacts=[contact], gravity=gravity,
+                  dirichlet=[Dirichlet(floor_nodes, 0), Dirichlet(floor_nodes, 1)])
+    block = mesh.part_nodes("block")
+    q0 = np.zeros(model.n_dof)
+    q0[_node_dofs(model, block, 1)] = gravity[1] * rho * width * height / (penalty * width)
+    return model, contact, block, q0
+
+
+def _centre_of_mass_history(model, block, start, end_time, interval=1.0e-3):
+    """Times (n,), x-displacement and x-velocity (n,) of the block's centre of mass."""
+    from seatfem.integrators.central_difference import CentralDifference
+
+    weights = model.nodal_mass[block] / model.nodal_mass[block].sum()
+    dx = _node_dofs(model, block, 0)
+    rows = [(start.time, weights @ start.q[dx], weights @ start.qdot[dx])]
+
+    def record(snapshot):
+        rows.append((snapshot.time, weights @ snapshot.q[dx], weights @ snapshot.qdot[dx]))
+
+    CentralDifference(safety_factor=0.8, reestimate_every=1000).advance(
+        model, start, end_time, on_output=record, output_interval=interval)
+    return tuple(np.array(column) for column in zip(*rows))
+
+
+def _launch(model, block, q0, v0):
+    """Initial solution state with every block node moving at ``v0`` along x."""
+    from seatfem.integrators.solution import initial_state
+
+    qdot = np.zeros(model.n_dof)
+    qdot[_node_dofs(model, block, 0)] = v0
+    return initial_state(model, q0, qdot)
+
+
+def sliding_block_stops():
+    """Block launched at v0 = 1 m/s with μ = 0.5: stops after v0²/(2μg) in v0/(μg)."""
+    mu, v0 = 0.5, 1.0
+    model, contact, block, q0 = sliding_block_model(mu)
+    t_ref, d_ref = v0 / (mu * G), v0 ** 2 / (2.0 * mu * G)
+    t, x, v = _centre_of_mass_history(model, block, _launch(model, block, q0, v0), 1.1 * t_ref)
+    sliding = (v < 0.9 * v0) & (v > 0.1 * v0)
+    slope, intercept = np.polyfit(t[sliding], v[sliding], 1)
+    t_stop = -intercept / slope
+    d_stop = float(x[-1])
+    err = max(abs(t_stop - t_ref) / t_ref, abs(d_stop - d_ref) / d_ref)
+    return Record("sliding_block_stops", d_stop, d_ref, 1.0e-2, error=err, unit="m",
+                  note=f"stopping time {t_stop:.5f} s (velocity fit) vs {t_ref:.5f} s, distance "
+                       f"{d_stop:.5f} m (at rest) vs {d_ref:.5f} m; 10x1 Quad4 block, central "
+                       "difference; error is the larger of the two")
+
+
+PROBLEMS = [contact_patch_test, sliding_block_stops]
