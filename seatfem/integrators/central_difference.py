@@ -35,7 +35,7 @@ from seatfem.errors import InputError, NumericalFailure, check_range
 from seatfem.integrators.energy import EnergyBalance
 from seatfem.integrators.mass_scaling import MassScaling
 from seatfem.integrators.solution import (OutputHook, ProgressHook, SolutionState,
-                                          free_inverse_mass)
+                                          free_inverse_mass, next_output_time)
 from seatfem.integrators.system import MechanicalSystem
 
 
@@ -155,7 +155,7 @@ class CentralDifference:
         dq = np.empty_like(q)
         interval = math.inf if output_interval is None else check_range(
             "output_interval", output_interval, 0.0, low_open=True)
-        next_output = t + interval
+        origin, next_output = t, t + interval
         since_estimate = 0
         h = start.time_step
 
@@ -220,8 +220,7 @@ class CentralDifference:
             if on_progress is not None and n % self.progress_every == 0:
                 on_progress(t, h)
             if t >= next_output - 1e-9 * h or t >= t_end:
-                while next_output <= t + 1e-9 * h:
-                    next_output += interval
+                next_output = next_output_time(origin, interval, t, 1e-9 * h)
                 if on_output is not None:
                     on_output(snapshot())
         self._check_energy(system, snapshot(), a)

@@ -27,7 +27,8 @@ from seatfem.errors import InputError, NumericalFailure, check_range
 from seatfem.integrators.energy import EnergyBalance
 from seatfem.integrators.linear_solver import LinearSolver
 from seatfem.integrators.newton import newton
-from seatfem.integrators.solution import OutputHook, ProgressHook, SolutionState
+from seatfem.integrators.solution import (OutputHook, ProgressHook, SolutionState,
+                                          next_output_time)
 from seatfem.integrators.step_control import StepControl
 from seatfem.integrators.system import MechanicalSystem
 
@@ -110,7 +111,10 @@ class ImplicitIntegrator:
         reference = max(float(np.linalg.norm(f_ext_old[free])), float(np.linalg.norm(
             f_int_old[free])), float(np.linalg.norm((mass * start.qddot)[free])))
         try:
+            # force_atol: accept outright a predictor (or iterate) whose residual is at
+            # round-off level, where the energy criterion cannot be met any more
             result = newton(fun, q[free], solver=self.solver, force_tol=self.force_tol,
+                            force_atol=1e-3 * self.force_tol * reference,
                             reference_force=reference, max_iterations=self.max_iterations,
                             line_search=self.line_search)
         except NumericalFailure:
@@ -147,7 +151,7 @@ class ImplicitIntegrator:
         forces = (f_int, system.external_force(start.q, start.time))
         control = self.step_control
         dt = control.first(t_end - start.time)
-        state, next_output = start, start.time + interval
+        state, origin, next_output = start, start.time, start.time + interval
         while state.time < t_end:
             h = min(dt, t_end - state.time)
             if t_end - state.time - h < 1e-9 * h:
@@ -165,8 +169,7 @@ class ImplicitIntegrator:
             if on_progress is not None:
                 on_progress(state.time, h)
             if state.time >= next_output - 1e-9 * h or state.time >= t_end:
-                while next_output <= state.time + 1e-9 * h:
-                    next_output += interval
+                next_output = next_output_time(origin, interval, state.time, 1e-9 * h)
                 if on_output is not None:
                     on_output(state)
         return state

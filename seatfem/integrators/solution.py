@@ -8,6 +8,7 @@ a settle can run on an implicit scheme and the vibration that follows on the exp
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
@@ -55,6 +56,18 @@ class SolutionState:
 OutputHook = Callable[[SolutionState], None]
 #: Called now and then with ``(time, time_step)`` so that a progress bar can follow the run.
 ProgressHook = Callable[[float, float], None]
+
+
+def next_output_time(origin: float, interval: float, time: float, tolerance: float) -> float:
+    """The first ``origin + k·interval`` (k ≥ 1) later than ``time + tolerance`` (s);
+    ``inf`` when ``interval`` is.
+
+    >>> next_output_time(0.0, 0.1, 0.25, 1e-12)
+    0.30000000000000004
+    """
+    if not math.isfinite(interval):
+        return math.inf
+    return origin + (math.floor((time + tolerance - origin) / interval) + 1) * interval
 
 
 def free_inverse_mass(mass: np.ndarray, prescribed_dofs: np.ndarray) -> np.ndarray:
