@@ -66,7 +66,8 @@ def _draw_loads_and_supports(ax, scene: PaperScene) -> None:
                 arrowprops=dict(arrowstyle="<|-|>", color="#1b7f3b", lw=1.6))
     ax.text(x1 + 38, base, f"base: u_x = 0,\nu_y = A sin 2πf(t − {scene.settle_time_s:g} s)\n"
             f"A = {scene.base_amplitude_m * _MM:g} mm, f = "
-            f"{', '.join(f'{f:g}' for f in scene.frequencies_hz)} Hz",
+            f"{', '.join(f'{f:g}' for f in scene.frequencies_hz)} Hz"
+            f" (+ {', '.join(f'{f:g}' for f in scene.extra_frequencies_hz)})",
             fontsize=8, color="#1b7f3b", va="center")
     gx, gy = scene.knee_x * _MM + 30, 230
     ax.annotate("", xy=(gx, gy - 40), xytext=(gx, gy),
@@ -129,9 +130,10 @@ def _draw_dimensions(ax, scene: PaperScene) -> None:
     ax.annotate(f"IT: r = {scene.it_radius_m * _MM:g}", xy=(xit + 7, yit + 7), xytext=(xit + 25, yit + 32),
                 fontsize=8, arrowprops=dict(arrowstyle="-", color="0.3", lw=0.7))
     (fx0, fy0), (fx1, fy1) = scene.femur_axis
-    ax.text((fx0 + fx1) / 2 * _MM, (fy0 + fy1) / 2 * _MM - 30,
+    ax.text((fx0 + fx1) / 2 * _MM + 15, (fy0 + fy1) / 2 * _MM - 38,
             f"femur {scene.femur_start_x_m * _MM:g}–{scene.femur_end_x_m * _MM:g} from the rear, "
-            f"{scene.femur_thickness_m * _MM:g} thick", ha="center", fontsize=8, color="0.2",
+            f"{scene.femur_thickness_m * _MM:g} thick, axis {scene.femur_axis_height_m * _MM:g} above the skin",
+            ha="center", fontsize=8, color="0.2",
             rotation=np.degrees(np.arctan2(fy1 - fy0, fx1 - fx0)))
 
 
