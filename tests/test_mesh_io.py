@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from seatfem.errors import InputError
-from seatfem.mesh import Mesh, read, rectangle
+from seatfem.mesh import Mesh, rectangle
 from seatfem.scene import PaperScene
 
 
@@ -37,7 +37,7 @@ def test_rectangle_round_trip(tmp_path, suffix, cell_type):
 
 @pytest.mark.parametrize("suffix", [".vtu", ".msh"])
 def test_scene_round_trip(tmp_path, scene_mesh, suffix):
-    back = read(scene_mesh.write(tmp_path / f"scene{suffix}"))
+    back = Mesh.read(scene_mesh.write(tmp_path / f"scene{suffix}"))
     assert_same_mesh(scene_mesh, back)
     back.validate()
 

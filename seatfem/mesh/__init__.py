@@ -7,9 +7,7 @@
 
 from seatfem.mesh.cells import CELL_KINDS, CellKind, cell_kind
 from seatfem.mesh.gmsh_import import from_gmsh
-from seatfem.mesh.io import read, write
 from seatfem.mesh.mesh import CellBlock, Mesh
 from seatfem.mesh.structured import rectangle
 
-__all__ = ["CELL_KINDS", "CellBlock", "CellKind", "Mesh", "cell_kind", "from_gmsh", "read",
-           "rectangle", "write"]
+__all__ = ["CELL_KINDS", "CellBlock", "CellKind", "Mesh", "cell_kind", "from_gmsh", "rectangle"]

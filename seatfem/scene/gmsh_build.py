@@ -19,6 +19,8 @@ With ``element="quad"`` the triangles of the frontal mesher are recombined into 
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from seatfem.errors import InputError
@@ -26,13 +28,18 @@ from seatfem.mesh import Mesh, from_gmsh
 from seatfem.scene.outline import body_outline
 from seatfem.scene.validation import check_mesh_size
 
+if TYPE_CHECKING:
+    from seatfem.scene.paper_scene import PaperScene
+
 
 def _point(xy) -> int:
+    """A new OCC point at (x, y, 0); returns its tag."""
     import gmsh
     return gmsh.model.occ.addPoint(float(xy[0]), float(xy[1]), 0.0)
 
 
 def _polyline(points: list[int], closed: bool = False) -> list[int]:
+    """Straight OCC lines through point tags in order (back to the first if ``closed``)."""
     import gmsh
     ends = points + [points[0]] if closed else points
     return [gmsh.model.occ.addLine(a, b) for a, b in zip(ends[:-1], ends[1:])]
@@ -53,7 +60,7 @@ def _stadium(start: np.ndarray, end: np.ndarray, thickness: float) -> list[int]:
             occ.addLine(p[3], p[4]), occ.addCircleArc(p[4], q0, p[5]), occ.addCircleArc(p[5], q0, p[0])]
 
 
-def add_geometry(scene) -> dict[str, list[int]]:
+def add_geometry(scene: "PaperScene") -> dict[str, list[int]]:
     """Create the scene's curves and surfaces in the current gmsh model (OCC) and name them.
 
     Returns the curve and surface tags by role: ``"cushion"``, ``"muscle"`` (surfaces) and
@@ -90,7 +97,7 @@ def add_geometry(scene) -> dict[str, list[int]]:
     return roles
 
 
-def add_size_field(scene, roles: dict[str, list[int]], mesh_size: float) -> None:
+def add_size_field(scene: "PaperScene", roles: dict[str, list[int]], mesh_size: float) -> None:
     """Install the background size field described in the module docstring."""
     import gmsh
     field = gmsh.model.mesh.field
@@ -125,7 +132,7 @@ def _session():
     gmsh.option.setNumber("General.NumThreads", 1)
 
 
-def geometry_areas(scene) -> dict[str, float]:
+def geometry_areas(scene: "PaperScene") -> dict[str, float]:
     """Areas {"cushion", "muscle"} in m² of the OCC surfaces (gmsh mass properties), unmeshed."""
     import gmsh
     _session()
@@ -137,7 +144,7 @@ def geometry_areas(scene) -> dict[str, float]:
         gmsh.finalize()
 
 
-def build_mesh(scene, mesh_size: float | None = None, element: str = "quad", order: int = 1) -> Mesh:
+def build_mesh(scene: "PaperScene", mesh_size: float | None = None, element: str = "quad", order: int = 1) -> Mesh:
     """Mesh ``scene`` and return a validated :class:`~seatfem.mesh.Mesh`.
 
     Parameters
