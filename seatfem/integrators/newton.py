@@ -78,7 +78,7 @@ class NewtonResult:
     reason: str = ""
 
 
-def _line_search(fun: Residual, x, dx, r0, J0, first, tol, max_steps):
+def _line_search(fun: Residual, x, dx, r0, first, tol, max_steps):
     """Return ``(η, r, J)`` of the accepted point ``x + η dx``; ``first`` is ``fun(x + dx)``
     or None when it raised."""
     g0 = float(dx @ r0)
@@ -170,7 +170,7 @@ def newton(fun: Residual, x0: np.ndarray, *, solver: LinearSolver | None = None,
                 raise
             first = None
         if line_search:
-            accepted = _line_search(fun, x, dx, r, J, first, line_search_tol, max_line_search)
+            accepted = _line_search(fun, x, dx, r, first, line_search_tol, max_line_search)
             if accepted is None:
                 result.reason = f"line search found no admissible point at iteration {k + 1}"
                 return result

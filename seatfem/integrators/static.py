@@ -136,11 +136,12 @@ class Static:
             history.append(record)
             if record.converged:
                 q, state, t, failures, first = q_new, state_new, t_new, 0, False
-                easy = easy + 1 if record.iterations <= self.newton_options["max_iterations"] // 3 else 0
+                quick = record.iterations <= self.newton_options["max_iterations"] // 3
+                easy = easy + 1 if quick else 0
                 if easy >= 2:
                     dt, easy = min(dt / self.cutback, nominal), 0
                 if on_increment is not None:
-                    on_increment(t, q, state, self._reactions(q, state, t, zero_v, dt))
+                    on_increment(t, q, state, self._reactions(q, state, t, zero_v))
                 continue
             failures += 1
             easy = 0
@@ -148,7 +149,7 @@ class Static:
                 raise NumericalFailure(f"static solution failed after {self.max_cutbacks} "
                                        f"cut-backs (Δt = {dt:.3g}): {record.reason}", time=t)
             dt *= self.cutback
-        reactions = self._reactions(q, state, t, zero_v, nominal)
+        reactions = self._reactions(q, state, t, zero_v)
         return StaticResult(q=q, state=state, t=t, reactions=reactions, increments=history)
 
     def _external(self, q: np.ndarray, t: float) -> np.ndarray:
@@ -159,8 +160,12 @@ class Static:
             f = f * ((t - t0) / (t_end - t0))
         return f
 
-    def _reactions(self, q, state, t, zero_v, dt) -> np.ndarray:
-        f_int, _ = self.system.internal_force(q, zero_v, 0.0, state)
+    def _reactions(self, q, state, t, zero_v) -> np.ndarray:
+        """``f_int − f_ext (n_dof,)`` at the converged ``q`` (nonzero on prescribed dofs)."""
+        if self._last is not None and self._last[0] is q:
+            f_int = self._last[1]                 # Newton's last evaluation, at the solution
+        else:
+            f_int, _ = self.system.internal_force(q, zero_v, 0.0, state)
         return f_int - self._external(q, t)
 
     def _increment(self, q, state, t, t_new, zero_v, first):

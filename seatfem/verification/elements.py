@@ -17,8 +17,10 @@ Convergence rates and locking are in :mod:`seatfem.verification.element_converge
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sp
 
 from seatfem.elements import Quad4, Quad4R, Quad9, Tri3, Tri6
+from seatfem.integrators.linear_solver import SuperLU
 from seatfem.integrators.newton import newton
 from seatfem.integrators.static import Static
 from seatfem.materials.hyperfoam import Hyperfoam
@@ -26,6 +28,7 @@ from seatfem.materials.neohookean import NeoHookean
 from seatfem.mesh import rectangle
 from seatfem.model import Dirichlet, Model, Ramp
 from seatfem.model.body import Body
+from seatfem.model.kinematics import in_plane_deformation_gradient, plane_strain
 from seatfem.verification.record import Record
 
 CELL_TYPES = {Tri3: "tri3", Tri6: "tri6", Quad4: "quad4", Quad4R: "quad4", Quad9: "quad9"}
@@ -69,10 +72,9 @@ def solve_body(body: Body, fixed_dofs: np.ndarray, fixed_values: np.ndarray,
         return (f.ravel() - f_ext)[free], K.tocsr()[free][:, free]
 
     # a linear first guess keeps the first evaluation away from inverted elements
-    f0, K0, _, _ = body.tangent(np.zeros((body.n_points, 2)), None, 0.0, state)
+    _, K0, _, _ = body.tangent(np.zeros((body.n_points, 2)), None, 0.0, state)
     K0 = K0.tocsr()
     guess = -np.asarray(K0[free][:, fixed_dofs] @ fixed_values) + f_ext[free]
-    from seatfem.integrators.linear_solver import SuperLU
     x0 = SuperLU().solve(K0[free][:, free], guess)
     result = newton(fun, x0, force_tol=force_tol, max_iterations=30,
                     reference_force=float(np.abs(K0 @ u0).max() + np.abs(f_ext).max()))
@@ -90,12 +92,7 @@ def _patch_test(element_class) -> Record:
     u_exact = mesh.points @ (F0 - np.eye(2)).T
     dofs = (2 * boundary[:, None] + np.arange(2)).ravel()
     u, _ = solve_body(body, dofs, u_exact[boundary].ravel())
-    F = np.eye(3)
-    F[:2, :2] = F0
-    P_exact, _ = material.first_piola_kirchhoff(F)
-    sigma = body.cauchy_stress(u, body.initial_state())
-    P, _ = material.first_piola_kirchhoff(np.broadcast_to(F, sigma.shape).copy())
-    from seatfem.model.kinematics import in_plane_deformation_gradient, plane_strain
+    P_exact, _ = material.first_piola_kirchhoff(plane_strain(F0))
     P_fe, _ = material.first_piola_kirchhoff(plane_strain(
         in_plane_deformation_gradient(body.gradients, u[body.cells])))
     error = float(np.abs(P_fe - P_exact).max() / np.abs(P_exact).max())
@@ -190,7 +187,6 @@ def saf6060_block_equals_material_point() -> Record:
         P, A, _ = foam.stress_and_tangent(F)
         return np.array([P[0, 0]]), np.array([[A[0, 0, 0, 0]]])
 
-    import scipy.sparse as sp
     lam = newton(lambda x: (lateral(x)[0], sp.csr_matrix(lateral(x)[1])), np.array([1.0]),
                  force_tol=1e-14).x[0]
     P, _ = foam.first_piola_kirchhoff(np.diag([lam, 1.0 - strain, 1.0]))
