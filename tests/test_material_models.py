@@ -45,17 +45,18 @@ def test_viscoelastic_fast_stress_path_equals_tangent_path(material):
     P_fast, s_fast = material.first_piola_kirchhoff(F2[:n], state, 0.003)
     P_slow, _, s_slow = material.stress_and_tangent(F2[:n], state, 0.003)
     assert np.allclose(P_fast, P_slow, rtol=0, atol=1e-12 * np.abs(P_slow).max())
-    assert np.allclose(s_fast.arms, s_slow.arms, rtol=0, atol=1e-12 * np.abs(s_slow.arms).max())
+    for fast, slow in zip(s_fast.arms, s_slow.arms):
+        assert np.allclose(fast, slow, rtol=0, atol=1e-12 * np.abs(slow).max())
 
 
 def test_calls_are_pure_and_state_keeps_leading_shape():
     m = saf6060()
     F = plane_F(12).reshape(-1, 2, 3, 3)[:5]
     state = m.initial_state((5, 2))
-    before = state.arms.copy()
+    before = [a.copy() for a in state.arms]
     P, new = m.first_piola_kirchhoff(F, state, 1e-3)
-    assert P.shape == (5, 2, 3, 3) and new.arms.shape == (5, 2, 2, 6) and new.instantaneous.shape == (5, 2, 6)
-    assert np.array_equal(state.arms, before)
+    assert P.shape == (5, 2, 3, 3) and len(new.arms) == 2 and new.arms[0].shape == (5, 2, 6) and new.instantaneous.shape == (5, 2, 6)
+    assert all(np.array_equal(a, b) for a, b in zip(state.arms, before))
 
 
 def test_blockwise_evaluation_equals_one_block(monkeypatch):
@@ -65,7 +66,8 @@ def test_blockwise_evaluation_equals_one_block(monkeypatch):
     P_one, s_one = m.first_piola_kirchhoff(F, state, 1e-3)
     monkeypatch.setattr(blocks, "BLOCK", 7)
     P_blocks, s_blocks = m.first_piola_kirchhoff(F, state, 1e-3)
-    assert np.array_equal(P_one, P_blocks) and np.array_equal(s_one.arms, s_blocks.arms)
+    assert np.array_equal(P_one, P_blocks)
+    assert all(np.array_equal(a, b) for a, b in zip(s_one.arms, s_blocks.arms))
 
 
 def test_inverted_point_is_named_with_its_index(monkeypatch):

@@ -20,13 +20,35 @@ from seatfem.materials.kinematics import inverted_point
 BLOCK = 8192
 
 
+def _map_field(value, function):
+    if value is None:
+        return None
+    if isinstance(value, tuple):
+        return tuple(function(v) for v in value)
+    return function(value)
+
+
 def _map_state(state, function):
-    """Apply ``function`` to every array field of a state dataclass (None stays None)."""
+    """Apply ``function`` to every array of a state dataclass (fields are arrays, tuples of
+    arrays, or None)."""
     if state is None:
         return None
-    return dataclasses.replace(state, **{f.name: (None if getattr(state, f.name) is None
-                                                  else function(getattr(state, f.name)))
+    return dataclasses.replace(state, **{f.name: _map_field(getattr(state, f.name), function)
                                          for f in dataclasses.fields(state)})
+
+
+def _store(out, result, block):
+    """Write a block's result (array or state dataclass) into the full output."""
+    if dataclasses.is_dataclass(result):
+        for f in dataclasses.fields(result):
+            value, target = getattr(result, f.name), getattr(out, f.name)
+            if isinstance(value, tuple):
+                for v, t in zip(value, target):
+                    t[block] = v
+            elif value is not None:
+                target[block] = value
+    else:
+        out[block] = result
 
 
 def blockwise(kernel, F: np.ndarray, state, *args):
@@ -64,13 +86,7 @@ def blockwise(kernel, F: np.ndarray, state, *args):
                        (_map_state(r, lambda x: np.empty((n,) + x.shape[1:])) if dataclasses.is_dataclass(r)
                         else np.empty((n,) + r.shape[1:])) for r in results]
         for out, r in zip(outputs, results):
-            if r is None:
-                continue
-            if dataclasses.is_dataclass(r):
-                for f in dataclasses.fields(r):
-                    if getattr(r, f.name) is not None:
-                        getattr(out, f.name)[block] = getattr(r, f.name)
-            else:
-                out[block] = r
+            if r is not None:
+                _store(out, r, block)
     return tuple(_map_state(o, lambda x: x.reshape(shape + x.shape[1:])) if dataclasses.is_dataclass(o)
                  else (None if o is None else o.reshape(shape + o.shape[1:])) for o in outputs)

@@ -38,7 +38,7 @@ class Hyperelastic(Material):
 
     @abstractmethod
     def principal_response(self, lam: tuple, log_lam: tuple, J, log_J, *, pairs=PAIRS,
-                           tangent: bool = False) -> PrincipalResponse:
+                           tangent: bool | str = False) -> PrincipalResponse:
         """Principal Kirchhoff stresses (and divided differences θ for ``pairs``, and ∂τ_a/∂e_b).
 
         Parameters
@@ -46,7 +46,8 @@ class Hyperelastic(Material):
         lam, log_lam : tuples of three arrays (...) or floats: λ_a and e_a = ln λ_a
         J, log_J : (...) arrays: det F and ln det F
         pairs : index pairs for θ_ab
-        tangent : also return ``dtau``
+        tangent : also return ``dtau``; ``"diagonal"``: only its diagonal ``dtau[a][a]`` is needed
+            (a model may then leave the other entries as None)
         """
 
     @abstractmethod
@@ -75,9 +76,17 @@ class Hyperelastic(Material):
     def stress_and_tangent(self, F, state=None, dt=0.0):
         return blockwise(self._tangent_kernel, F, None, dt)
 
+    def wave_response(self, kin, full: bool = False) -> PrincipalResponse:
+        """τ_a and (at least) the diagonal of ∂τ_a/∂e_b: all the dilatational modulus needs;
+        ``full`` asks for every entry of ∂τ_a/∂e_b."""
+        return self.principal_response(kin.lam, kin.log_lam, kin.J, kin.log_J, pairs=(),
+                                       tangent=True if full else "diagonal")
+
+    def _modulus_kernel(self, F, state):
+        return (dilatational_modulus(self.wave_response(kinematics(F))),)
+
     def dilatational_modulus(self, F, state=None):
-        kin = kinematics(F)
-        return dilatational_modulus(self.response(kin, tangent=True))
+        return blockwise(self._modulus_kernel, F, None)[0]
 
     def strain_energy(self, F: np.ndarray) -> np.ndarray:
         """Strain energy density W(F) in J/m³, shape (...)."""

@@ -84,6 +84,9 @@ class Polynomial(Hyperelastic):
             for a in range(3):
                 row = []
                 for b in range(3):
+                    if tangent == "diagonal" and a != b:
+                        row.append(None)
+                        continue
                     dbb = 2.0 * bb[a] * ((1.0 if a == b else 0.0) - 1.0 / 3.0)   # ∂β̄_a/∂e_b
                     dc = 2.0 * (dW1[b] + dI1[b] * W2 + I1 * dW2[b])
                     dmean = (2.0 / 3.0) * (dW1[b] * I1 + W1 * dI1[b] + 2.0 * dW2[b] * I2 + 2.0 * W2 * dI2[b])

@@ -48,7 +48,8 @@ class PrincipalResponse:
         ``volumetric``: ``τ'_a = f_d (τ_a − τ_m) + f_v τ_m``, ``τ_m = (τ_1 + τ_2 + τ_3)/3``."""
         if deviatoric == volumetric:
             f = deviatoric
-            dtau = None if self.dtau is None else tuple(tuple(f * x for x in row) for row in self.dtau)
+            dtau = None if self.dtau is None else tuple(tuple(None if x is None else f * x for x in row)
+                                                        for row in self.dtau)
             return PrincipalResponse(tuple(f * t for t in self.tau), tuple(f * t for t in self.theta), dtau)
         shift = volumetric - deviatoric
         mean = (self.tau[0] + self.tau[1] + self.tau[2]) * (shift / 3.0)

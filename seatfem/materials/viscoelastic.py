@@ -60,12 +60,13 @@ class ViscoelasticState:
         increment, Pa
     volumetric : (..., 6) its volumetric part ``S₀^vol = τ_m C⁻¹``, Pa; None when ``k = g`` (then
         every arm sees the whole of S₀ and the split is not needed)
-    arms : (..., n_terms, 6) Maxwell-arm stresses ``Q_i`` (reference configuration), Pa
+    arms : tuple of n_terms arrays (..., 6), Maxwell-arm stresses ``Q_i`` (reference
+        configuration), Pa; one contiguous array per term keeps the update fast
     """
 
     instantaneous: np.ndarray
     volumetric: np.ndarray | None
-    arms: np.ndarray
+    arms: tuple
 
 
 def _plane_pull_back(kin, r: PrincipalResponse, split: bool):
@@ -98,8 +99,8 @@ def _plane_pull_back(kin, r: PrincipalResponse, split: bool):
 
 
 def _general_pull_back(kin, P: np.ndarray, r: PrincipalResponse, split: bool):
-    """``S₀ = F⁻¹ P₀`` and ``S₀^vol = τ_m C⁻¹`` for any kinematics, Voigt order (..., 6)."""
-    Finv = np.linalg.inv(kin.F) if not kin.plane else np.linalg.inv(_plane_F(kin))
+    """``S₀ = F⁻¹ P₀`` and ``S₀^vol = τ_m C⁻¹`` for general kinematics, Voigt order (..., 6)."""
+    Finv = np.linalg.inv(kin.F)
     S0 = to_voigt(Finv @ P)
     if not split:
         return S0, None
@@ -107,10 +108,19 @@ def _general_pull_back(kin, P: np.ndarray, r: PrincipalResponse, split: bool):
     return S0, to_voigt(mean[..., None, None] * (Finv @ np.swapaxes(Finv, -1, -2)))
 
 
-def _plane_F(kin) -> np.ndarray:
-    F = np.zeros(np.shape(kin.J) + (3, 3))
-    F[..., 0, 0], F[..., 0, 1], F[..., 1, 0], F[..., 1, 1], F[..., 2, 2] = kin.a, kin.b, kin.c, kin.d, 1.0
-    return F
+def _push_forward(kin, S: np.ndarray) -> np.ndarray:
+    """``P = F S`` for S in Voigt order (..., 6); closed form for plane strain. Returns (..., 3, 3)."""
+    if not kin.plane:
+        return kin.F @ from_voigt(S)
+    a, b, c, d = kin.a, kin.b, kin.c, kin.d
+    xx, yy, zz, xy = S[..., 0], S[..., 1], S[..., 2], S[..., 5]
+    P = np.zeros(np.shape(kin.J) + (3, 3))
+    P[..., 0, 0] = a * xx + b * xy
+    P[..., 0, 1] = a * xy + b * yy
+    P[..., 1, 0] = c * xx + d * xy
+    P[..., 1, 1] = c * xy + d * yy
+    P[..., 2, 2] = zz
+    return P
 
 
 class Viscoelastic(Material):
@@ -183,7 +193,7 @@ class Viscoelastic(Material):
     def initial_state(self, shape):
         shape = tuple(shape)
         return ViscoelasticState(np.zeros(shape + (6,)), None if self._merged else np.zeros(shape + (6,)),
-                                 np.zeros(shape + (len(self.g), 6)))
+                                 tuple(np.zeros(shape + (6,)) for _ in self.g))
 
     def _arm_factors(self, dt: float):
         """``(a_i, γ_i)`` for the increment dt (γ → 1 as dt → 0), as Python floats."""
@@ -197,7 +207,7 @@ class Viscoelastic(Material):
         """New arm stresses and the total S (Voigt); with ``with_history`` also the part
         ``S_H = Σ_i (a_i Q_i − γ_i drive_i^old)`` that the current F does not change."""
         a, gamma = self._arm_factors(dt)
-        arms = np.empty(state.arms.shape)
+        arms = []
         change = S0 - state.instantaneous
         S = (1.0 - self._sum_g) * S0
         if not self._merged:
@@ -205,8 +215,8 @@ class Viscoelastic(Material):
             S += (self._sum_g - self._sum_k) * S_vol
         history = np.zeros(S0.shape) if with_history else None
         for i, (g, k) in enumerate(zip(self._g, self._k)):
-            new = arms[..., i, :]
-            np.multiply(state.arms[..., i, :], a[i], out=new)
+            old = state.arms[i]
+            new = a[i] * old
             if with_history:
                 history += new
                 history -= (gamma[i] * g) * state.instantaneous
@@ -216,41 +226,27 @@ class Viscoelastic(Material):
             if not self._merged:
                 new += (gamma[i] * (k - g)) * change_vol
             S += new
-        return arms, S, history, gamma
-
-    def _plane_stress_kernel(self, kin, state, dt):
-        r0 = self.base.response(kin).scaled(*self.instantaneous_factors)
-        S0, S_vol = _plane_pull_back(kin, r0, not self._merged)
-        arms, S, _, _ = self._arms(S0, S_vol, state, dt)
-        a, b, c, d = kin.a, kin.b, kin.c, kin.d
-        xx, yy, zz, xy = S[..., 0], S[..., 1], S[..., 2], S[..., 5]
-        P = np.zeros(np.shape(kin.J) + (3, 3))
-        P[..., 0, 0] = a * xx + b * xy
-        P[..., 0, 1] = a * xy + b * yy
-        P[..., 1, 0] = c * xx + d * xy
-        P[..., 1, 1] = c * xy + d * yy
-        P[..., 2, 2] = zz
-        return P, ViscoelasticState(S0, S_vol, arms)
+            arms.append(new)
+        return tuple(arms), S, history, gamma
 
     def _kernel(self, F, state, dt, tangent):
         kin = kinematics(F)
         if state is None:
             state = self.initial_state(np.shape(kin.J))
-        if kin.plane and not tangent:
-            return self._plane_stress_kernel(kin, state, dt)
-        r0 = self.base.response(kin, tangent=True).scaled(*self.instantaneous_factors)
-        S0, S_vol = _general_pull_back(kin, stress_from_response(kin, r0), r0, not self._merged)
-        arms, _, history, gamma = self._arms(S0, S_vol, state, dt, with_history=True)
-        f_dev = 1.0 - float(np.sum(self.g * (1.0 - np.array(gamma))))
-        f_vol = 1.0 - float(np.sum(self.k * (1.0 - np.array(gamma))))
-        r = r0.scaled(f_dev, f_vol)
-        history = from_voigt(history)
-        Fm = F if not kin.plane else _plane_F(kin)
-        P = stress_from_response(kin, r) + Fm @ history
+        r0 = self.base.response(kin, tangent=tangent).scaled(*self.instantaneous_factors)
+        if kin.plane:
+            S0, S_vol = _plane_pull_back(kin, r0, not self._merged)
+        else:
+            S0, S_vol = _general_pull_back(kin, stress_from_response(kin, r0), r0, not self._merged)
+        arms, S, history, gamma = self._arms(S0, S_vol, state, dt, with_history=tangent)
+        P = _push_forward(kin, S)
         new_state = ViscoelasticState(S0, S_vol, arms)
         if not tangent:
             return P, new_state
-        A = tangent_from_response(kin, r)
+        f_dev = 1.0 - float(np.sum(self.g * (1.0 - np.array(gamma))))
+        f_vol = 1.0 - float(np.sum(self.k * (1.0 - np.array(gamma))))
+        A = tangent_from_response(kin, r0.scaled(f_dev, f_vol))
+        history = from_voigt(history)
         for i in range(3):
             A[..., i, :, i, :] += history
         return P, A, new_state
@@ -261,6 +257,10 @@ class Viscoelastic(Material):
     def stress_and_tangent(self, F, state=None, dt=0.0):
         return blockwise(self._kernel, F, state, dt, True)
 
+    def _modulus_kernel(self, F, state):
+        factors = self.instantaneous_factors        # unequal factors need every ∂τ_a/∂e_b
+        response = self.base.wave_response(kinematics(F), full=factors[0] != factors[1]).scaled(*factors)
+        return (dilatational_modulus(response),)
+
     def dilatational_modulus(self, F, state=None):
-        kin = kinematics(F)
-        return dilatational_modulus(self.base.response(kin, tangent=True).scaled(*self.instantaneous_factors))
+        return blockwise(self._modulus_kernel, F, None)[0]
