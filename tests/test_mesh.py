@@ -95,5 +95,13 @@ def test_validate_checks_ids_and_shapes():
         rectangle(-1.0, 1.0, 1, 1)
 
 
+def test_corner_sines_measure_shape():
+    np.testing.assert_allclose(rectangle(2.0, 1.0, 3, 2).min_corner_sines(), 1.0)
+    np.testing.assert_allclose(rectangle(1.0, 1.0, 1, 1, cell_type="tri3").min_corner_sines(), np.sqrt(0.5))
+    rhombus = Mesh(np.array([[0, 0], [1, 0], [1.5, np.sqrt(3) / 2], [0.5, np.sqrt(3) / 2]]),
+                   [CellBlock("quad4", [[0, 1, 2, 3]], "r")])
+    np.testing.assert_allclose(rhombus.min_corner_sines(), np.sin(np.pi / 3))
+
+
 def test_summary_reports_counts():
     assert rectangle(1.0, 1.0, 3, 2, cell_type="tri3").summary() == "12 nodes, 12 cells: block 12 tri3"

@@ -31,6 +31,8 @@ def test_default_mesh_is_valid_fast_and_sized(scene):
     assert {b.cell_type for b in mesh.blocks} == {"quad4"}          # all-quad after recombination
     assert sorted(mesh.parts) == ["cushion", "muscle"]
     assert f"{mesh.n_points} nodes, {mesh.n_cells} cells" in mesh.summary()
+    # shape quality of the recombined quads: no corner flatter than ~145° or sharper than ~35°
+    assert mesh.min_corner_sines().min() > 0.5
 
 
 def test_parts_are_separate_meshes(mesh):

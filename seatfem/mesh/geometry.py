@@ -113,3 +113,24 @@ def areas_and_centroids(kind: CellKind, coordinates: np.ndarray) -> tuple[np.nda
     area = det @ weights
     centroid = np.einsum("cq,q,cqi->ci", det, weights, positions) / area[:, None]
     return area, centroid
+
+
+def corner_sines(kind: CellKind, coordinates: np.ndarray) -> np.ndarray:
+    """Signed sine of every corner angle, a shape-quality measure (the scaled Jacobian at corners).
+
+    At corner k with edges e⁺ = x_{k+1} − x_k and e⁻ = x_{k−1} − x_k, s_k = (e⁺ × e⁻)/(|e⁺||e⁻|):
+    1 for a right angle, 0 for a flat or collapsed corner, < 0 for an inverted one; an
+    equilateral triangle scores sin 60° ≈ 0.866. Only the corner nodes are used.
+
+    Parameters
+    ----------
+    coordinates : (n_cells, n_nodes, 2)
+
+    Returns
+    -------
+    (n_cells, n_corners)
+    """
+    c = coordinates[:, : kind.n_corners]
+    ahead, behind = np.roll(c, -1, axis=1) - c, np.roll(c, 1, axis=1) - c
+    cross = ahead[..., 0] * behind[..., 1] - ahead[..., 1] * behind[..., 0]
+    return cross / (np.linalg.norm(ahead, axis=-1) * np.linalg.norm(behind, axis=-1))

@@ -9,7 +9,7 @@ import numpy as np
 
 from seatfem.errors import InputError
 from seatfem.mesh.cells import CellKind, cell_kind
-from seatfem.mesh.geometry import areas_and_centroids, jacobian_determinants
+from seatfem.mesh.geometry import areas_and_centroids, corner_sines, jacobian_determinants
 
 
 @dataclass
@@ -117,6 +117,14 @@ class Mesh:
         """Cell centroids in m, shape (n_cells, 2), blocks in order."""
         return np.concatenate([areas_and_centroids(b.kind, self.points[b.cells])[1]
                                for b in self.blocks]) if self.blocks else np.zeros((0, 2))
+
+    def min_corner_sines(self) -> np.ndarray:
+        """Worst corner of each cell as the sine of its angle, shape (n_cells,), blocks in order.
+
+        1 for rectangles; see :func:`seatfem.mesh.geometry.corner_sines`.
+        """
+        return np.concatenate([corner_sines(b.kind, self.points[b.cells]).min(axis=1)
+                               for b in self.blocks]) if self.blocks else np.zeros(0)
 
     def part_area(self, part: str) -> float:
         """Total area (m²) of the cells of ``part``."""

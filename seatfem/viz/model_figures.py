@@ -212,7 +212,8 @@ def model_mesh_figure(path: str | Path, scene: PaperScene | None = None,
                position="upper_edge", font_size=14, color="black")
     p.add_text(f"{mesh.n_points} nodes, {mesh.n_cells} cells ({counts}); element size "
                f"{sizes['far'] * _MM:g} mm far, {sizes['contact'] * _MM:g} mm along the contact zone, "
-               f"{sizes['it'] * _MM:g} mm at the IT", position="lower_edge", font_size=12, color="black")
+               f"{sizes['it'] * _MM:g} mm at the IT; worst corner-angle sine {mesh.min_corner_sines().min():.2f}",
+               position="lower_edge", font_size=11, color="black")
     p.view_xy()
     p.enable_parallel_projection()
     x0, x1, y0, y1 = grid.bounds[:4]
