@@ -145,3 +145,15 @@ def test_frictionless_new_contact_tangent_has_no_stick_stiffness():
     x[contact.slave_nodes, 1] -= 1e-3
     x += np.random.default_rng(5).normal(scale=1e-5, size=x.shape)
     assert problems.fd_tangent_error(contact, x, contact.initial_state()) < 1e-6
+
+
+def test_damped_contact_tangent_matches_finite_differences():
+    """With contact damping the tangent carries c/Δt from the backward-difference gap rate."""
+    contact, points = arc_scene(friction=0.5)
+    damped = PenaltyContact(contact.slave_nodes, contact.master_edges, points, 1.0, 1e6, 0.5,
+                            damping=300.0)
+    x = points.copy()
+    x[damped.slave_nodes, 1] += 0.02
+    _, before = damped.force(x, 1e-3, damped.initial_state())
+    x[damped.slave_nodes] += [2e-4, 1e-3]
+    assert problems.fd_tangent_error(damped, x, before, dt=1e-3) < 1e-6

@@ -71,7 +71,7 @@ class PenaltyContact:
         Node motion that triggers a new search, m; default a quarter of the shortest edge.
     damping : float or (k,) array, optional
         Normal contact damping c, Pa per (m/s) of gap closing rate (default 0). It damps the
-        chatter of an undamped penalty spring in explicit runs; see
+        bounce of a node on its penalty spring in explicit runs; see
         :func:`seatfem.contact.stiffness.critical_damping`. It never pulls the surfaces together.
     warn_penetration : bool
         Warn (:class:`PenetrationWarning`, once per node) when a penetration exceeds half the

@@ -32,12 +32,14 @@ def arc_scene(n_master: int = 21, n_slave: int = 7, radius: float = 1.0, frictio
     return PenaltyContact(slaves, edges, points, 1.0, PENALTY, friction), points
 
 
-def fd_tangent_error(contact, x: np.ndarray, state, step: float = 1.0e-7) -> float:
+def fd_tangent_error(contact, x: np.ndarray, state, step: float = 1.0e-7, dt: float = 0.0
+                     ) -> float:
     """max |K − K_fd| / max |K| with central differences of ``contact.force`` (fixed ``state``).
 
-    Only the dofs of the contact's nodes are perturbed (the others carry no force).
+    Only the dofs of the contact's nodes are perturbed (the others carry no force); ``dt`` is
+    the increment passed to the contact (it matters with contact damping).
     """
-    _, K, _ = contact.tangent(x, 0.0, state)
+    _, K, _ = contact.tangent(x, dt, state)
     nodes = np.unique(np.concatenate([contact.slave_nodes, np.ravel(contact.master_edges)]))
     dofs = (2 * nodes[:, None] + np.arange(2)).ravel()
     K = K.toarray()[np.ix_(dofs, dofs)]
@@ -46,8 +48,8 @@ def fd_tangent_error(contact, x: np.ndarray, state, step: float = 1.0e-7) -> flo
         xp, xm = x.ravel().copy(), x.ravel().copy()
         xp[dof] += step
         xm[dof] -= step
-        fp, _ = contact.force(xp.reshape(-1, 2), 0.0, state)
-        fm, _ = contact.force(xm.reshape(-1, 2), 0.0, state)
+        fp, _ = contact.force(xp.reshape(-1, 2), dt, state)
+        fm, _ = contact.force(xm.reshape(-1, 2), dt, state)
         K_fd[:, column] = (fp.ravel()[dofs] - fm.ravel()[dofs]) / (2.0 * step)
     return float(np.abs(K - K_fd).max() / np.abs(K).max())
 
@@ -199,3 +201,44 @@ PROBLEMS = [contact_tangent_stick, contact_tangent_slip, contact_tangent_concave
             flat_pressure_is_penalty_times_penetration, total_force_is_pressure_times_area,
             friction_dissipation_is_mu_fn_slip, momentum_is_conserved,
             penetration_is_inverse_to_penalty]
+
+
+def damped_bounce_restitution():
+    """A node dropped on a damped penalty spring leaves with the restitution of a clipped
+    Kelvin–Voigt contact (0.1 %).
+
+    One slave node of mass m hits a fixed flat master at 1 m/s with damping ζ of critical
+    (:func:`critical_damping`). The penetration is ``x = (v0/ω_d) e^(−ζωt) sin(ω_d t)`` until the
+    contact force ``k x + c ẋ`` falls to zero, which it does before the spring has recovered,
+    at ``ω_d t* = π − atan(2ζ√(1−ζ²)/(1 − 2ζ²))`` (the contact may not pull); the node then
+    flies off with ``e = −e^(−ζωt*) (cos ω_d t* − ζ/√(1−ζ²) sin ω_d t*)``, larger than the
+    unclipped ``exp(−ζπ/√(1−ζ²))``. Central differences with 2000 steps per period; the
+    backward-difference gap rate costs O(Δt).
+    """
+    from seatfem.contact.stiffness import critical_damping
+
+    mass, zeta, penalty = 0.01, 0.2, 1.0e6
+    points = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 0.0]])
+    c = critical_damping(penalty, mass, ratio=zeta)          # tributary ℓ h = 1 m²
+    contact = PenaltyContact([2], [[0, 1]], points, 1.0, penalty, 0.0, tributary=1.0, damping=c,
+                             warn_penetration=False)
+    period = 2.0 * np.pi * np.sqrt(mass / penalty)
+    dt = period / 2000.0
+    x, v = points.copy(), -1.0
+    state = contact.initial_state()
+    f, state = contact.force(x, dt, state)
+    for _ in range(4000):
+        v += dt * f[2, 1] / mass
+        x[2, 1] += dt * v
+        f, state = contact.force(x, dt, state)
+        if x[2, 1] > 0.0:
+            break
+    root = np.sqrt(1.0 - zeta ** 2)
+    phase = np.pi - np.arctan(2.0 * zeta * root / (1.0 - 2.0 * zeta ** 2))
+    reference = -np.exp(-zeta * phase / root) * (np.cos(phase) - zeta / root * np.sin(phase))
+    return Record("damped_bounce_restitution", v / 1.0, reference, 1.0e-3,
+                  note=f"exit/entry speed of a damped penalty bounce, ζ = 0.2 (unclipped "
+                       f"spring-dashpot would give {np.exp(-zeta * np.pi / root):.4f})")
+
+
+PROBLEMS.append(damped_bounce_restitution)

@@ -29,17 +29,18 @@ G = 9.81
 
 
 def block_on_floor(width: float, height: float, nx: int, ny: int, *, floor_width: float | None = None,
-                   floor_nx: int | None = None) -> Mesh:
+                   floor_nx: int | None = None, floor_left: float | None = None) -> Mesh:
     """A ``block`` part resting on a one-element-thick ``floor`` part (as thick as the block).
 
-    The floor spans ``floor_width`` (default 3 × width) centred under the block, its top at y = 0.
+    The block spans x ∈ [0, width]; the floor spans ``floor_width`` (default 3 × width) from
+    ``floor_left`` (default: centred under the block), its top at y = 0.
     Node sets and side sets of both parts are kept with a part prefix (``block_bottom``,
     ``floor_top``, ...).
     """
     floor_width = 3.0 * width if floor_width is None else floor_width
     floor_nx = 3 * nx if floor_nx is None else floor_nx
-    floor = rectangle(floor_width, height, floor_nx, 1,
-                      origin=(-0.5 * floor_width + 0.5 * width, -height), part="floor")
+    left = -0.5 * floor_width + 0.5 * width if floor_left is None else floor_left
+    floor = rectangle(floor_width, height, floor_nx, 1, origin=(left, -height), part="floor")
     block = rectangle(width, height, nx, ny, part="block")
     offset = floor.n_points
     blocks = [CellBlock(floor.blocks[0].cell_type, floor.blocks[0].cells, "floor"),
@@ -95,18 +96,24 @@ def _node_dofs(model: Model, nodes: np.ndarray, component: int) -> np.ndarray:
     return 2 * position + component
 
 
-def sliding_block_model(friction: float, gravity=(0.0, -G), nx: int = 10, height: float = 0.02,
-                        damping_ratio: float = 0.2):
-    """A 0.2 m × ``height`` stiff block (1000 kg/m³) on a fixed floor, for explicit runs.
+def sliding_block_model(friction: float, gravity=(0.0, -G), nx: int = 5, height: float = 0.02,
+                        damping_ratio: float = 0.0, E: float = 2.0e6, width: float = 0.1):
+    """A ``width`` × ``height`` elastic block (1000 kg/m³) on a long fixed floor, for explicit runs.
 
-    The contact springs get ``damping_ratio`` of critical damping: undamped, the micron-deep
-    penalty contact under the vibrating block chatters (nodes open and close every few steps).
+    ``damping_ratio`` is the fraction of critical damping given to the contact springs. While
+    the block slides, its micron-deep penalty contact chatters (nodes open and close, the block
+    rocks a little: friction couples its normal and tangential vibration); the friction force
+    is nevertheless μ times the normal force at every contacting node, so the mean deceleration
+    is μg.
 
     Returns (model, contact, block nodes, q0): ``q0`` sinks the block by its static penetration
     ``m g_n / (ε W)`` so that the run starts near equilibrium in the normal direction.
     """
-    E, nu, rho, width = 1.0e7, 0.3, 1000.0, 0.2
-    mesh = block_on_floor(width, height, nx, 1, floor_nx=nx + 2, floor_width=width * (1 + 2 / nx))
+    nu, rho = 0.3, 1000.0
+    # the floor reaches 0.3 m ahead of the block: it slides about 0.1 m
+    floor_nx = int(np.ceil((width + 0.35) / (width / nx)))
+    mesh = block_on_floor(width, height, nx, 1, floor_nx=floor_nx, floor_width=width + 0.35,
+                          floor_left=-0.05)
     material = LinearElastic(E, nu, rho)
     M = material.bulk_modulus + 4.0 * material.shear_modulus / 3.0
     penalty = M / height
@@ -166,4 +173,35 @@ def sliding_block_stops():
                        "difference; error is the larger of the two")
 
 
-PROBLEMS = [contact_patch_test, sliding_block_stops]
+def _incline(tan_theta: float, mu: float, duration: float):
+    """Block under gravity tilted by θ (floor flat): times, x and v of its centre of mass."""
+    theta = np.arctan(tan_theta)
+    gravity = (G * np.sin(theta), -G * np.cos(theta))
+    model, contact, block, q0 = sliding_block_model(mu, gravity=gravity)
+    return _centre_of_mass_history(model, block, _launch(model, block, q0, 0.0), duration), theta
+
+
+def incline_sticks():
+    """tan θ = 0.2 < μ = 0.5: the block stays put (creep ≪ free-sliding distance)."""
+    mu, duration = 0.5, 0.1
+    (t, x, v), theta = _incline(0.2, mu, duration)
+    free = 0.5 * G * np.sin(theta) * duration ** 2        # distance without friction
+    creep = float(np.max(np.abs(x)))
+    return Record("incline_sticks", creep / free, 0.0, 1.0e-3, error=creep / free,
+                  note=f"largest centre-of-mass displacement {creep:.2e} m over {duration} s vs "
+                       f"{free:.2e} m frictionless; tan θ = 0.2 keeps the overshoot of the "
+                       "suddenly applied load below the Coulomb limit")
+
+
+def incline_slides():
+    """tan θ = 0.75 > μ = 0.5: the block slides with a = g (sin θ − μ cos θ) (1 %)."""
+    mu = 0.5
+    (t, x, v), theta = _incline(0.75, mu, 0.1)
+    reference = G * (np.sin(theta) - mu * np.cos(theta))
+    late = t > 0.02
+    acceleration = float(np.polyfit(t[late], v[late], 1)[0])
+    return Record("incline_slides", acceleration, reference, 1.0e-2, unit="m/s^2",
+                  note="slope of the centre-of-mass velocity over 0.02-0.1 s, tan θ = 0.75")
+
+
+PROBLEMS = [contact_patch_test, sliding_block_stops, incline_sticks, incline_slides]
