@@ -103,3 +103,15 @@ def test_element_that_does_not_fit_the_cells():
         Body(mesh, "block", Quad4R(), saf6060_elastic())
     with pytest.raises(InputError, match="thickness"):
         Body(mesh, "block", Tri3(), saf6060_elastic(), thickness=0.0)
+
+
+def test_flanagan_belytschko_step_is_below_the_one_point_eigenvalue_step():
+    mesh, _ = distorted_square("quad4", n=4, amount=0.3)
+    material = SmallStrainElastic(1e4, 0.3, density=100.0)
+    body = Body(mesh, "block", Quad4R(hourglass=None), material, bulk_viscosity=None)
+    from seatfem.model.time_step import eigenvalue_time_steps
+    M = np.full(body.n_elements, material.lam + 2 * material.mu)
+    exact = eigenvalue_time_steps(body.gradients, body.volumes, body.element_mass, M, material.mu)
+    bound = body.element_time_steps(np.zeros((mesh.n_points, 2)), body.initial_state())
+    assert np.all(bound <= exact * (1 + 1e-12))
+    assert np.all(bound >= 0.5 * exact)              # and not uselessly conservative

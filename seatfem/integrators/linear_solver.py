@@ -84,7 +84,11 @@ class SuperLU:
         twice as fast on SPD stiffness matrices). ``None`` (default) decides per matrix by testing
         ``max|K − Kᵀ| ≤ 1e-10 max|K|``.
     pivot_tolerance : float
-        A pivot with ``|U_ii| ≤ pivot_tolerance · max|K|`` counts as zero (singular system).
+        A pivot with ``|U_ii| ≤ pivot_tolerance · max|K|`` counts as zero (singular system);
+        the same number scales the shift of the inverse iteration that names the free equations.
+
+    A singular ``K`` is recognised by an exactly zero or a tiny pivot, or by a solution that is
+    not finite or leaves a relative residual ``‖K x − b‖ / ‖b‖ > 1e-6``.
     """
 
     orderings = ("MMD_AT_PLUS_A", "COLAMD", "MMD_ATA", "NATURAL")
@@ -99,10 +103,14 @@ class SuperLU:
         self.pivot_tolerance = pivot_tolerance
 
     def _is_symmetric(self, K: sp.csc_matrix) -> bool:
+        """``wᵀ K v = vᵀ K w`` for two random vectors, to 1e-10 relative: two products instead
+        of forming ``K − Kᵀ`` (an asymmetric ``K`` passes with probability zero)."""
         if self.symmetric is not None:
             return self.symmetric
-        asym = K - K.T
-        return asym.nnz == 0 or abs(asym).max() <= 1e-10 * abs(K).max()
+        rng = np.random.default_rng(0)
+        v, w = rng.standard_normal((2, K.shape[0]))
+        Kv, Kw = K @ v, K @ w
+        return abs(w @ Kv - v @ Kw) <= 1e-10 * np.linalg.norm(w) * np.linalg.norm(Kv)
 
     def factorize(self, K: sp.spmatrix):
         """Return the ``splu`` factor object of ``K`` ``(n, n)``; raise :class:`SingularSystem`."""
@@ -132,7 +140,12 @@ class SuperLU:
             raise InputError(f"b.shape = {b.shape} is not allowed: must be ({K.shape[0]},)")
         if K.shape[0] == 0:
             return np.zeros(0)
+        K = sp.csc_matrix(K)
         x = self.factorize(K).solve(b)
-        if not np.all(np.isfinite(x)):
-            raise NumericalFailure("linear solve returned NaN or inf (near-singular stiffness)")
+        # a pivot lost to round-off does not stop SuperLU; it shows as a solution that is
+        # huge or does not satisfy the equations
+        residual = np.linalg.norm(K @ x - b)
+        if not np.all(np.isfinite(x)) or residual > 1e-6 * np.linalg.norm(b):
+            raise SingularSystem(_zero_pivot_equations(K, self.pivot_tolerance),
+                                 f" (relative residual {residual / np.linalg.norm(b):.1e})")
         return x
