@@ -115,3 +115,21 @@ def test_flanagan_belytschko_step_is_below_the_one_point_eigenvalue_step():
     bound = body.element_time_steps(np.zeros((mesh.n_points, 2)), body.initial_state())
     assert np.all(bound <= exact * (1 + 1e-12))
     assert np.all(bound >= 0.5 * exact)              # and not uselessly conservative
+
+
+@pytest.mark.parametrize("element, cell_type", [(Quad4(), "quad4"), (Quad4R("viscous"), "quad4"),
+                                                (Tri3(), "tri3")], ids=repr)
+def test_damping_matrix_matches_finite_differences_in_velocity(element, cell_type):
+    mesh, _ = distorted_square(cell_type, n=3)
+    body = Body(mesh, "block", element, saf6060_elastic())
+    rng = np.random.default_rng(4)
+    u = np.column_stack([0.05 * mesh.points[:, 0], -0.2 * mesh.points[:, 1]])
+    v = 0.3 * rng.standard_normal(u.shape)
+    d = rng.standard_normal(u.shape)
+    state = body.initial_state()
+    _, _, C, _ = body.tangent(u, v, 1e-4, state)
+    h = 1e-7
+    fp, _ = body.internal_force(u, v + h * d, 1e-4, state)
+    fm, _ = body.internal_force(u, v - h * d, 1e-4, state)
+    Cd = C @ d.ravel()
+    assert np.linalg.norm((fp - fm).ravel() / (2 * h) - Cd) <= 1e-6 * np.linalg.norm(Cd)

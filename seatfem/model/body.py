@@ -95,7 +95,7 @@ class Body:
         geometry = reference_geometry(self.reference, element.shape_gradients(rule[0]), rule[1],
                                       self.thickness, first_element=self.first_element, part=part)
         self.gradients, self.volumes = geometry.gradients, geometry.volumes
-        self._gradients_t = np.ascontiguousarray(np.swapaxes(self.gradients, -1, -2))
+        self._gradients_t = np.ascontiguousarray(np.swapaxes(self.gradients, -1, -2))  # (…, 2, n_en)
         self._operator = None                                             # B, built on first use
         self._zero_rate = np.zeros(len(self.cells))
         self.scatter = Scatter(self.cells, self.n_points)
@@ -137,9 +137,12 @@ class Body:
         check_orientation(J, self.first_element, self.part)
         if self.element.cell_type == "quad4":                        # corners too (Quad4R)
             x = self.reference + u_cells
-            e = x[:, [1, 2, 3, 0]] - x                                 # edge a → a+1
-            p = e[:, [3, 0, 1, 2]]                                     # edge a−1 → a
-            corner = p[..., 0] * e[..., 1] - p[..., 1] * e[..., 0]     # (e_(a−1) × e_a)_z
+            X, Y = x[..., 0], x[..., 1]                                 # (n_el, 4) each
+            corner = np.empty_like(X)
+            for a in range(4):                    # (x_(a+1) − x_a) × (x_(a−1) − x_a), 4 corners
+                n, p = (a + 1) % 4, (a + 3) % 4
+                corner[:, a] = ((X[:, n] - X[:, a]) * (Y[:, p] - Y[:, a])
+                                - (Y[:, n] - Y[:, a]) * (X[:, p] - X[:, a]))
             check_orientation(corner, self.first_element, self.part, "corner area")
         return F2, J
 
@@ -152,40 +155,49 @@ class Body:
         area = self.volumes.sum(axis=1) / self.thickness
         return np.sqrt(area) / 2.0
 
-    def _bulk_viscous(self, u_cells, v_cells, F, F2, J, mat_state):
-        """Bulk-viscous ``P (n_el, n_qp, 2, 2)``, ``∂p/∂ε̇ · J dV (n_el, n_qp)``, ``F⁻¹``,
-        element-mean rate ``(n_el,)`` and power (W)."""
-        Fdot = np.swapaxes(v_cells, 1, 2)[:, None] @ self.gradients       # Ḟ (n_el, n_qp, 2, 2)
-        Finv, _ = inv2(F2)
-        rate = (Fdot[..., 0, 0] * Finv[..., 0, 0] + Fdot[..., 0, 1] * Finv[..., 1, 0]
-                + Fdot[..., 1, 0] * Finv[..., 0, 1] + Fdot[..., 1, 1] * Finv[..., 1, 1])
+    def _bulk_viscous(self, u_cells, v_cells, F, F2, J, mat_state, with_damping):
+        """Bulk-viscous ``P = J p F⁻ᵀ = p cof F`` ``(n_el, n_qp, 2, 2)``, element-mean rate
+        ``(n_el,)``, power (W) and, ``with_damping``, the element damping matrices.
+
+        ``ε̇_vol = tr(Ḟ F⁻¹) = (Ḟ : cof F) / J`` with ``cof F = J F⁻ᵀ`` — no inverse needed.
+        """
+        Fdot = in_plane_deformation_gradient(self.gradients, v_cells)
+        Fdot[..., 0, 0] -= 1.0
+        Fdot[..., 1, 1] -= 1.0                                             # Ḟ has no identity
+        cof = np.empty_like(F2)
+        cof[..., 0, 0], cof[..., 1, 1] = F2[..., 1, 1], F2[..., 0, 0]
+        cof[..., 0, 1], cof[..., 1, 0] = -F2[..., 1, 0], -F2[..., 0, 1]
+        rate = (Fdot * cof).sum(axis=(-1, -2)) / J
         wave = np.sqrt(self.material.dilatational_modulus(F, mat_state) / self.density)
         length = self._lengths(self.reference + u_cells)[:, None]
         bv = self.bulk_viscosity
         p = bv.pressure(rate, self.density, wave, length)
         JdV = J * self.volumes
-        slope = bv.pressure_slope(rate, self.density, wave, length) * JdV
-        P = (J * p)[..., None, None] * np.swapaxes(Finv, -1, -2)
         power = float(np.vdot(p * rate, JdV))
-        return P, slope, Finv, rate.mean(axis=1), power
+        C = None
+        if with_damping:
+            slope = bv.pressure_slope(rate, self.density, wave, length) * JdV
+            current = self.gradients @ (np.swapaxes(cof, -1, -2) / J[..., None, None])  # ∂N/∂x
+            C = np.einsum("eqai,eqbk,eq->eaibk", current, current, slope, optimize=True)
+            C = C.reshape(self.n_elements, 2 * self.element.n_nodes, -1)
+        return p[..., None, None] * cof, rate.mean(axis=1), power, C
 
     def _forces(self, u_cells, v_cells, F, F2, J, P, mat_state, with_damping=False):
         """Element forces ``(n_el, n_en, 2)``, optional damping matrices, and the trial state.
 
-        ``f_e,ai = Σ_q dV P_iJ ∂N_a/∂X_J``, as the batched product ``(dV P) Gᵀ``.
+        ``f_e,ai = Σ_q dV (P_i1 ∂N_a/∂X_1 + P_i2 ∂N_a/∂X_2)``.
         """
-        P2 = P[..., :2, :2]
+        P2 = P[..., :2, :2] * self.volumes[..., None, None]                # dV P (copy)
         rate, power_bv, C = self._zero_rate, 0.0, None
         if self.bulk_viscosity is not None and v_cells is not None and v_cells.any():
-            Pbv, slope, Finv, rate, power_bv = self._bulk_viscous(u_cells, v_cells, F, F2, J,
-                                                                  mat_state)
-            P2 = P2 + Pbv
-            if with_damping:
-                current = self.gradients @ Finv                           # ∂N_a/∂x_j
-                C = np.einsum("eqai,eqbk,eq->eaibk", current, current, slope, optimize=True)
-                C = C.reshape(self.n_elements, 2 * self.element.n_nodes, -1)
-        PV = P2 * self.volumes[..., None, None]
-        fe = np.swapaxes((PV @ self._gradients_t).sum(axis=1), 1, 2)       # (n_el, n_en, 2)
+            Pbv, rate, power_bv, C = self._bulk_viscous(u_cells, v_cells, F, F2, J, mat_state,
+                                                        with_damping)
+            P2 += Pbv * self.volumes[..., None, None]
+        gx, gy = self._gradients_t[..., 0, :], self._gradients_t[..., 1, :]  # (n_el, n_qp, n_en)
+        fe = np.empty(u_cells.shape)
+        for i in range(2):
+            fi = P2[..., i, 0, None] * gx + P2[..., i, 1, None] * gy
+            fe[..., i] = fi[:, 0] if fi.shape[1] == 1 else fi.sum(axis=1)
         energy_hg = power_hg = 0.0
         if self.hourglass is not None and self.hourglass.active:
             v_hg = np.zeros_like(u_cells) if v_cells is None else v_cells

@@ -41,7 +41,6 @@ class HourglassControl:
     def __init__(self, gamma: np.ndarray, b: np.ndarray, volume: np.ndarray, form: str | None,
                  coefficient: float, shear_modulus: float, density: float, wave_speed: float):
         self.gamma, self.form = gamma, form
-        self._gamma_row = np.ascontiguousarray(gamma[:, None, :])          # (n_el, 1, 4)
         bb = np.einsum("eaj,eaj->e", b, b)
         c = 0.0 if form is None else coefficient
         if form == "stiffness":
@@ -55,7 +54,9 @@ class HourglassControl:
 
     def amplitudes(self, w_cells: np.ndarray) -> np.ndarray:
         """``q = γ · w`` for nodal vectors ``w_cells (n_el, 4, 2)``: returns ``(n_el, 2)``."""
-        return (self._gamma_row @ w_cells)[:, 0]
+        g = self.gamma
+        return (g[:, 0, None] * w_cells[:, 0] + g[:, 1, None] * w_cells[:, 1]
+                + g[:, 2, None] * w_cells[:, 2] + g[:, 3, None] * w_cells[:, 3])
 
     def force(self, u_cells: np.ndarray, v_cells: np.ndarray) -> tuple[np.ndarray, float, float]:
         """Element forces ``(n_el, 4, 2)``, stored energy (J) and dissipated power (W)."""
