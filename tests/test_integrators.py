@@ -33,7 +33,7 @@ def test_fixed_step_above_limit_is_refused_then_forced_with_warning():
             CentralDifference(time_step=2.1, force=True, reestimate_every=10).advance(
                 system, start, 1e4)
     assert failure.value.time is not None and failure.value.step is not None
-    assert "energy balance drift" in failure.value.reason
+    assert "energy grew" in failure.value.reason
 
 
 def test_nan_stops_with_time_and_step():

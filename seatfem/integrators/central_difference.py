@@ -15,10 +15,13 @@ It is written here in its equivalent "kick–drift–kick" form, which keeps the
 The scheme is stable for ``Δt ≤ 2/ω_max``. The step is ``safety_factor`` times the system's
 stable-step estimate, re-estimated every ``reestimate_every`` increments, because the foam's
 wave speed changes as it deforms. Prescribed dofs take their prescribed values exactly each
-increment; their reactions ``r = M a + f_int − f_ext`` enter the energy balance.
+increment; their reactions ``r = M a + f_int − f_ext`` enter the energy balance, whose kinetic
+energy is the scheme's own ``½ v^(n−½)·M v^(n+½)`` (:func:`scheme_kinetic_energy`).
 
 The run stops with :class:`~seatfem.errors.NumericalFailure` (time, increment, dof/node) when
-the numbers turn NaN, when the energy balance drifts beyond ``max_energy_drift``, or when the
+the numbers turn NaN, when the energy balance drifts beyond ``max_energy_drift``, when the
+energy grows far beyond what the loads put in (``max_energy_growth``: a linear instability
+keeps the discrete balance closed while its energies explode), or when the
 system reports an inverted element. A system with ``describe_dof(dof) -> str`` has the
 offending dof named in its own words (node and component).
 """
@@ -48,6 +51,22 @@ def locate_failure(system: MechanicalSystem, values: np.ndarray) -> str:
     return describe(dof) if describe is not None else f"degree of freedom {dof}"
 
 
+def scheme_kinetic_energy(mass: np.ndarray, v: np.ndarray, a: np.ndarray, dt: float,
+                          work: np.ndarray) -> float:
+    """``½ v^(n−½)·M v^(n+½) = ½ vᵀMv − ⅛ Δt² aᵀMa`` in J (all arrays ``(n_dof,)``; ``work`` is
+    scratch space).
+
+    This is the kinetic energy that the central-difference scheme conserves: with it and the
+    trapezoidal internal work the balance of a linear system is exact at any stable step, where
+    ``½ vᵀMv`` of the full-step velocity is off by ``O(Ω²)`` and, near ``Ω = 2``, by as much as
+    the energy itself.
+    """
+    np.multiply(mass, v, out=work)
+    kinetic = float(work @ v)
+    np.multiply(mass, a, out=work)
+    return 0.5 * kinetic - 0.125 * dt * dt * float(work @ a)
+
+
 @dataclass
 class CentralDifference:
     """Explicit central-difference integrator.
@@ -67,6 +86,10 @@ class CentralDifference:
         Scale element masses up to a target stable step (needs a :class:`MassScalableSystem`).
     max_energy_drift : float
         Stop when the energy-balance drift exceeds this fraction of the largest energy.
+    max_energy_growth : float
+        Stop when the kinetic energy or internal work exceeds this multiple of the energy the
+        run can have received (:attr:`EnergyBalance.growth`); a stable run stays near 1, below
+        ``1/(1 − Ω²/4)`` even at a step ``Ω = ω_max Δt`` close to the limit 2.
     max_time_step : float
         Upper bound on the step in s (e.g. to resolve a load), ``inf`` by default.
     progress_every : int
@@ -79,6 +102,7 @@ class CentralDifference:
     reestimate_every: int = 100
     mass_scaling: MassScaling | None = None
     max_energy_drift: float = 0.5
+    max_energy_growth: float = 100.0
     max_time_step: float = math.inf
     progress_every: int = 200
 
@@ -91,6 +115,7 @@ class CentralDifference:
                              "mass scaling sets the step")
         check_range("reestimate_every", self.reestimate_every, 1)
         check_range("max_energy_drift", self.max_energy_drift, 0.0, low_open=True)
+        check_range("max_energy_growth", self.max_energy_growth, 1.0)
         check_range("max_time_step", self.max_time_step, 0.0, low_open=True)
         check_range("progress_every", self.progress_every, 1)
 
@@ -142,12 +167,11 @@ class CentralDifference:
 
         # energies: re-base the kinetic energy on the (possibly scaled) mass of this step
         work = np.empty_like(v)
-        np.multiply(mass, v, out=work)
-        kinetic = 0.5 * float(work @ v)
+        kinetic = scheme_kinetic_energy(mass, v, a, dt, work)
         e0 = start.energy
         w_int, w_ext, w_reac = e0.internal_work, e0.external_work, e0.reaction_work
         e_init = e0.initial_kinetic + (kinetic - e0.kinetic)
-        peak = max(e0.peak, kinetic)
+        peak, lowest = max(e0.peak, kinetic), e0.lowest_internal_work
 
         f_int, _ = system.internal_force(q, v, 0.0, state)
         f_ext = system.external_force(q, t)
@@ -161,7 +185,8 @@ class CentralDifference:
 
         def snapshot() -> SolutionState:
             energy = EnergyBalance(kinetic, w_int, w_ext, w_reac, e_init,
-                                   max(peak, kinetic, abs(w_int), abs(w_ext), abs(w_reac)))
+                                   max(peak, kinetic, abs(w_int), abs(w_ext), abs(w_reac)),
+                                   lowest)
             return SolutionState(t, q.copy(), v.copy(), a.copy(), state, n, h, energy, added)
 
         while t < t_end:
@@ -195,8 +220,9 @@ class CentralDifference:
             w_int += 0.5 * float(dq @ (f_int + f_int_new))
             w_ext += 0.5 * float(dq @ (f_ext + f_ext_new))
             w_reac += 0.5 * float(dq[bc.dofs] @ (reaction + reaction_new))
-            np.multiply(mass, v, out=work)
-            kinetic = 0.5 * float(work @ v)
+            kinetic = scheme_kinetic_energy(mass, v, a, h, work)
+            if w_int < lowest:
+                lowest = w_int
             f_int, f_ext, reaction, state = f_int_new, f_ext_new, reaction_new, state_new
             t, n = t_new, n + 1
             since_estimate += 1
@@ -213,8 +239,7 @@ class CentralDifference:
                     kinetic_old = kinetic
                     mass, added = scaled, added_now
                     inv_m = free_inverse_mass(mass, bc.dofs)
-                    np.multiply(mass, v, out=work)
-                    kinetic = 0.5 * float(work @ v)
+                    kinetic = scheme_kinetic_energy(mass, v, a, h, work)
                     e_init += kinetic - kinetic_old
                 dt = self._step_size(stable, first=False)
             if on_progress is not None and n % self.progress_every == 0:
@@ -229,8 +254,14 @@ class CentralDifference:
     def _check_energy(self, system, snapshot: SolutionState, a: np.ndarray) -> None:
         energy = snapshot.energy
         if energy.drift > self.max_energy_drift and energy.scale > 0.0:
-            raise NumericalFailure(
-                f"energy balance drift {energy.drift:.3g} exceeds {self.max_energy_drift:.3g} "
-                f"(kinetic {energy.kinetic:.4g} J, residual {energy.residual:.4g} J, largest "
-                f"acceleration at {locate_failure(system, a)}): the integration is unstable",
-                time=snapshot.time, step=snapshot.increment)
+            what = (f"energy balance drift {energy.drift:.3g} exceeds "
+                    f"{self.max_energy_drift:.3g}")
+        elif energy.growth > self.max_energy_growth:
+            what = (f"energy grew {energy.growth:.3g} times the energy put in "
+                    f"(limit {self.max_energy_growth:.3g})")
+        else:
+            return
+        raise NumericalFailure(
+            f"{what} (kinetic {energy.kinetic:.4g} J, internal work {energy.internal_work:.4g} J,"
+            f" largest acceleration at {locate_failure(system, a)}): the integration is unstable",
+            time=snapshot.time, step=snapshot.increment)

@@ -30,6 +30,7 @@ A stable run keeps it small (second order in Δt); an unstable one drives it tow
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -53,6 +54,9 @@ class EnergyBalance:
         ``E_kin`` at the start of the run, the constant of the balance.
     peak : float
         The largest of ``E_kin, |W_int|, |W_ext|, |W_reac|`` seen so far in the run.
+    lowest_internal_work : float
+        The smallest ``W_int`` seen: ``−U(0)`` at best, so ``max(0, −lowest)`` is a lower bound
+        of the strain energy the run started with.
     """
 
     kinetic: float = 0.0
@@ -61,6 +65,7 @@ class EnergyBalance:
     reaction_work: float = 0.0
     initial_kinetic: float = 0.0
     peak: float = 0.0
+    lowest_internal_work: float = 0.0
 
     @classmethod
     def start(cls, kinetic: float) -> "EnergyBalance":
@@ -78,6 +83,23 @@ class EnergyBalance:
         """The largest energy of the run: ``peak``, or ``E_kin(0)`` or the present energies if
         larger."""
         return max(self.peak, self.initial_kinetic, *self.magnitudes())
+
+    @property
+    def available(self) -> float:
+        """Energy the run can have received: ``E_kin(0) + max(0, −min W_int) + |W_ext| +
+        |W_reac|`` in J (the strain energy at the start bounded from below by the work the
+        internal force has given back)."""
+        return (abs(self.initial_kinetic) + max(0.0, -self.lowest_internal_work)
+                + abs(self.external_work) + abs(self.reaction_work))
+
+    @property
+    def growth(self) -> float:
+        """``max(|E_kin|, |W_int|) / available``: bounded by ~1 for a stable run (a little more
+        for the scheme's kinetic energy near the stability limit); it explodes when the
+        integration is unstable even where the discrete balance still closes."""
+        available = self.available
+        largest = max(abs(self.kinetic), abs(self.internal_work))
+        return largest / available if available > 0.0 else (0.0 if largest == 0.0 else math.inf)
 
     def magnitudes(self) -> tuple[float, float, float, float]:
         """``(E_kin, |W_int|, |W_ext|, |W_reac|)`` now, in J."""
@@ -105,7 +127,8 @@ class EnergyBalance:
             external_work=self.external_work + 0.5 * float(dq @ (f_ext_old + f_ext_new)),
             reaction_work=self.reaction_work + float(reaction_work_increment),
         )
-        return replace(new, peak=max(self.peak, *new.magnitudes()))
+        return replace(new, peak=max(self.peak, *new.magnitudes()),
+                       lowest_internal_work=min(self.lowest_internal_work, new.internal_work))
 
     def as_dict(self) -> dict[str, float]:
         """The energies and the drift with units in their names, for histories and JSON."""

@@ -54,7 +54,8 @@ def _cd_roots(omega_dt: float, steps: int) -> float:
     system = oscillator()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        cd = CentralDifference(time_step=omega_dt, force=True, max_energy_drift=math.inf)
+        cd = CentralDifference(time_step=omega_dt, force=True, max_energy_drift=math.inf,
+                               max_energy_growth=math.inf)
         _, u, _ = history(system, cd, steps * omega_dt, q0=[0.0, 1.0])
     return float(np.abs(theory.fitted_roots(u)).max())
 

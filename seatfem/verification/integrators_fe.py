@@ -127,7 +127,8 @@ def _mesh_roots(factor: float, steps: int) -> tuple[float, float]:
     weight = model.mass() * mode
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        cd = CentralDifference(time_step=dt, force=True, max_energy_drift=math.inf)
+        cd = CentralDifference(time_step=dt, force=True, max_energy_drift=math.inf,
+                               max_energy_growth=math.inf)
         cd.advance(model, initial_state(model, q0), steps * dt,
                    on_output=lambda s: amplitudes.append(float(weight @ s.q)),
                    output_interval=1e-3 * dt)

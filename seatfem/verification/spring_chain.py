@@ -11,7 +11,7 @@ Node ``i`` has one dof ``q_i``; spring ``e`` joins nodes ``e`` and ``e + 1``:
 Each spring carries an element mass ``m_e`` lumped half to each end (a bar element ρAL), and a
 node may carry a point mass. The stable step is Gershgorin's bound
 ``Δt = 2/√(max_i Σ_j |K_ij| / m_i)`` over the free dofs, exact for a single oscillator and for
-the high end of a uniform chain.
+the high end of a uniform chain, times ``√(1 + ξ²) − ξ`` for the dashpots.
 
 >>> import numpy as np
 >>> chain = SpringChain(stiffness=[100.0], point_mass=[0.0, 1.0], fixed=[0])
@@ -135,7 +135,16 @@ class SpringChain:
         with np.errstate(divide="ignore"):
             omega2 = np.where(self._mass > 0, row_sum / self._mass, 0.0)
         omega2[self.dofs] = 0.0
-        return 2.0 / float(np.sqrt(omega2.max()))
+        omega_max = float(np.sqrt(omega2.max()))
+        # dashpots: Δt = (2/ω_max)(√(1 + ξ²) − ξ), ξ from the same row sums of C
+        c_sum = np.zeros(self.n_dof)
+        c_sum[:-1] += 2.0 * self.c
+        c_sum[1:] += 2.0 * self.c
+        with np.errstate(divide="ignore", invalid="ignore"):
+            rate = np.where(self._mass > 0, c_sum / self._mass, 0.0)
+        rate[self.dofs] = 0.0
+        xi = float(rate.max()) / (2.0 * omega_max)
+        return 2.0 / omega_max * (np.sqrt(1.0 + xi * xi) - xi)
 
     # -- mass scaling -------------------------------------------------------------------------
     def element_time_steps(self, q, state) -> np.ndarray:
