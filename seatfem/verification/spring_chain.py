@@ -21,6 +21,7 @@ the high end of a uniform chain, times ``√(1 + ξ²) − ξ`` for the dashpots
 
 from __future__ import annotations
 
+import math
 from typing import Callable
 
 import numpy as np
@@ -144,7 +145,7 @@ class SpringChain:
             rate = np.where(self._mass > 0, c_sum / self._mass, 0.0)
         rate[self.dofs] = 0.0
         xi = float(rate.max()) / (2.0 * omega_max)
-        return 2.0 / omega_max * (np.sqrt(1.0 + xi * xi) - xi)
+        return 2.0 / omega_max * (math.sqrt(1.0 + xi * xi) - xi)
 
     # -- mass scaling -------------------------------------------------------------------------
     def element_time_steps(self, q, state) -> np.ndarray:
