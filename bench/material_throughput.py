@@ -4,12 +4,17 @@ Measures every preset of the seat study (and the bare hyperelastic bases) on pla
 the explicit solver's hot path, and on general 3D F. Each figure is the median of several
 repeats timed with ``time.perf_counter``; the last line is one JSON object with all figures.
 
-Run: ``python bench/material_throughput.py [--points 50000] [--repeats 7]``
+Run: ``python bench/material_throughput.py [--points 50000] [--repeats 7] [--tuned-malloc]``
+
+``--tuned-malloc`` raises glibc's mmap and trim thresholds (``mallopt``) before anything is
+timed, so that large numpy temporaries reuse memory instead of fresh pages; on a small VM this
+alone makes the stress call about 2× faster. The figures say which setting produced them.
 """
 
 from __future__ import annotations
 
 import argparse
+import ctypes
 import json
 import time
 
@@ -30,43 +35,58 @@ def deformation_gradients(n_points: int, plane: bool, seed: int = 0) -> np.ndarr
     return F
 
 
-def median_time(call, repeats: int) -> float:
-    """Median wall time of ``call()`` in s over ``repeats`` runs (after one warm-up run)."""
+def timings(call, repeats: int) -> tuple[float, float]:
+    """``(median, min)`` wall time of ``call()`` in s over ``repeats`` runs (after a warm-up run)."""
     call()
     times = []
     for _ in range(repeats):
         start = time.perf_counter()
         call()
         times.append(time.perf_counter() - start)
-    return float(np.median(times))
+    return float(np.median(times)), float(np.min(times))
+
+
+def tune_malloc() -> None:
+    """Keep freed large blocks in the heap: M_MMAP_THRESHOLD = 1 GiB, M_TRIM_THRESHOLD = 2 GiB."""
+    libc = ctypes.CDLL("libc.so.6")
+    libc.mallopt(-3, 1 << 30)
+    libc.mallopt(-1, 1 << 31)
 
 
 def main() -> dict:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--points", type=int, default=50_000)
     parser.add_argument("--repeats", type=int, default=7)
+    parser.add_argument("--tuned-malloc", action="store_true")
     args = parser.parse_args()
+    if args.tuned_malloc:
+        tune_malloc()
     materials = {"saf6060": saf6060(), "saf6060_no_prony": saf6060_foam(), "elastic15000": elastic15000(),
                  "elastic20000": elastic20000(), "muscle": muscle(), "muscle_no_prony": muscle_polynomial()}
-    figures = {"points": args.points}
+    figures = {"points": args.points, "tuned_malloc": bool(args.tuned_malloc)}
     for plane in (True, False):
         F = deformation_gradients(args.points, plane)
         n = F.shape[0] * F.shape[1]
         kind = "plane" if plane else "3d"
         for name, material in materials.items():
             state = material.initial_state(F.shape[:2])
-            t_stress = median_time(lambda: material.first_piola_kirchhoff(F, state, 1e-5), args.repeats)
-            t_tangent = median_time(lambda: material.stress_and_tangent(F, state, 1e-5), max(3, args.repeats // 2))
-            figures[f"{name}_{kind}_stress_us_per_point"] = round(t_stress / n * 1e6, 4)
-            figures[f"{name}_{kind}_tangent_us_per_point"] = round(t_tangent / n * 1e6, 4)
-            print(f"{name:18s} {kind:5s} stress {t_stress / n * 1e6:7.3f} µs/pt   "
-                  f"stress+tangent {t_tangent / n * 1e6:7.3f} µs/pt")
+            calls = {"stress": lambda: material.first_piola_kirchhoff(F, state, 1e-5),
+                     "tangent": lambda: material.stress_and_tangent(F, state, 1e-5),
+                     "wave_modulus": lambda: material.dilatational_modulus(F, state)}
+            line = f"{name:18s} {kind:5s}"
+            for what, call in calls.items():
+                median, best = timings(call, args.repeats if what != "tangent" else max(3, args.repeats // 2))
+                figures[f"{name}_{kind}_{what}_us_per_point"] = round(median / n * 1e6, 4)
+                figures[f"{name}_{kind}_{what}_min_us_per_point"] = round(best / n * 1e6, 4)
+                line += f"  {what} {median / n * 1e6:6.3f} (min {best / n * 1e6:6.3f})"
+            print(line + "  µs/pt")
     # the acceptance figure: 1e5 plane-strain points of hyperfoam stress + tangent
     F = deformation_gradients(100_000, True)
     foam = saf6060_foam()
-    t = median_time(lambda: foam.stress_and_tangent(F), args.repeats)
+    t, best = timings(lambda: foam.stress_and_tangent(F), args.repeats)
     figures["hyperfoam_1e5_points_stress_tangent_s"] = round(t, 4)
-    print(f"1e5 points hyperfoam stress + tangent: {t:.4f} s (goal < 0.1 s)")
+    figures["hyperfoam_1e5_points_stress_tangent_min_s"] = round(best, 4)
+    print(f"1e5 points hyperfoam stress + tangent: median {t:.4f} s, min {best:.4f} s (goal < 0.1 s)")
     return figures
 
 

@@ -108,12 +108,15 @@ def plane_strain_tangent(kin, r: PrincipalResponse) -> np.ndarray:
     E22 = 0.5 * np.stack([c2 - c1, -s1 - s2, s2 - s1, c1 + c2])
     E12 = 0.5 * np.stack([s2 - s1, c1 + c2, c1 - c2, s1 + s2])
     E21 = 0.5 * np.stack([-s1 - s2, c1 - c2, c1 + c2, s1 - s2])
-    dyads = np.stack([E11, E22, E12, E21])                              # (4, 4, ...)
-    weighted = np.stack([Ab[0][0] * E11 + Ab[0][1] * E22, Ab[1][0] * E11 + Ab[1][1] * E22,
-                         theta[0, 1] * E12 + chi[0, 1] * E21, chi[0, 1] * E12 + theta[0, 1] * E21])
-    inplane = np.einsum("xp...,xq...->...pq", dyads, weighted)           # (..., 4, 4)
+    weighted = (Ab[0][0] * E11 + Ab[0][1] * E22, Ab[1][0] * E11 + Ab[1][1] * E22,
+                theta[0, 1] * E12 + chi[0, 1] * E21, chi[0, 1] * E12 + theta[0, 1] * E21)
+    dyads = (E11, E22, E12, E21)
     A = np.zeros(shape + (3, 3, 3, 3))
-    A[..., :2, :2, :2, :2] = inplane.reshape(shape + (2, 2, 2, 2))
+    components = ((0, 0), (0, 1), (1, 0), (1, 1))
+    for p, (i, j) in enumerate(components):          # A_pq = Σ_x E_x[p] (M E)_x[q]
+        for q, (k, l) in enumerate(components):
+            A[..., i, j, k, l] = (dyads[0][p] * weighted[0][q] + dyads[1][p] * weighted[1][q]
+                                  + dyads[2][p] * weighted[2][q] + dyads[3][p] * weighted[3][q])
     # out-of-plane couplings
     C, S = c1 * c2 - s1 * s2, s1 * c2 + c1 * s2           # cos, sin of 2φ (left directions)
     Cr, Sr = c1 * c2 + s1 * s2, s2 * c1 - c2 * s1         # cos, sin of 2ϑ (right directions)
