@@ -9,6 +9,7 @@ from seatfem.materials import (Hyperfoam, LinearElastic, NeoHookean, Polynomial,
 from seatfem.materials import blocks
 from seatfem.materials.kinematics import GeneralKinematics
 from seatfem.materials.principal import general_stress, general_tangent
+from seatfem.verification.materials import measured_small_strain_constants
 
 MODELS = [saf6060_foam(), muscle_polynomial(), NeoHookean(1e3, 2e4, 1.0), LinearElastic(20e3, 0.3, 60.0),
           SaintVenantKirchhoff(20e3, 0.3, 60.0), saf6060(), muscle(), elastic20000()]
@@ -123,3 +124,15 @@ def test_bad_parameters_raise_one_line_input_errors(make, match):
     with pytest.raises(InputError, match=match) as error:
         make()
     assert isinstance(error.value, ValueError) and "\n" not in str(error.value)
+
+
+@pytest.mark.parametrize("material", MODELS, ids=lambda m: m.name)
+def test_small_strain_constants_of_every_model_match_its_declared_moduli(material):
+    """μ0 and K0 from the tangent at F = I, E0 and ν0 from a ±1e-6 uniaxial test with free faces."""
+    base = getattr(material, "base", material)     # uniaxial test of a viscoelastic one: its base law
+    mu0, K0, _, _ = measured_small_strain_constants(material)
+    _, _, E0, nu0 = measured_small_strain_constants(base)
+    assert mu0 == pytest.approx(material.shear_modulus, rel=1e-10)
+    assert K0 == pytest.approx(material.bulk_modulus, rel=1e-10)
+    assert E0 == pytest.approx(base.youngs_modulus, rel=1e-6)
+    assert nu0 == pytest.approx(base.poissons_ratio, rel=1e-6, abs=1e-9)
