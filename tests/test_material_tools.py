@@ -58,3 +58,12 @@ def test_fit_polynomial_recovers_known_constants_with_planar_data():
     fitted = result.material
     assert [fitted.C10, fitted.C01, fitted.C20, fitted.C11, fitted.C02] == pytest.approx(
         [80e3, -20e3, 10e3, -5e3, 3e3], rel=1e-5, abs=1.0)
+
+
+def test_fit_hyperfoam_with_volumetric_data_recovers_beta():
+    true = Hyperfoam([5e3], [8.0], [0.1], 60.0)
+    strain, J = np.linspace(-0.7, 1.0, 25), np.linspace(0.3, 1.5, 10)
+    pressure = -true.principal_kirchhoff(np.cbrt(J)[:, None] * np.ones(3))[:, 0] / J
+    result = fit_hyperfoam((strain, nominal_stress(true, "uniaxial", strain)), order=1, volumetric=(J, pressure))
+    assert result.material.beta[0] == pytest.approx(0.1, rel=1e-6)
+    assert result.material.alpha[0] == pytest.approx(8.0, rel=1e-6)

@@ -62,7 +62,7 @@ def _residuals(make, uniaxial, planar, volumetric):
             model = _pressure(material, x) if mode == "volumetric" else nominal_stress(material, mode, x, "nan")
             parts.append((model - y) / np.abs(y).max())
         r = np.concatenate(parts)
-        return np.where(np.isfinite(r), r, 1e3)
+        return np.where(np.isfinite(r), np.clip(r, -1e6, 1e6), 1e3)   # keep the cost finite far away
 
     return residuals
 
@@ -89,15 +89,15 @@ def fit_hyperfoam(uniaxial, order: int = 2, planar=None, volumetric=None, poisso
     scale = np.abs(np.asarray(uniaxial[1], dtype=float)).max()
     if alpha0 is None:        # a few starts: exponents of one sign, and of alternating signs
         signs = (-1.0) ** np.arange(order)
-        starts = [np.linspace(2.0, 10.0, order), signs * np.linspace(2.0, 10.0, order),
-                  signs * np.linspace(20.0, 2.0, order), -signs * np.linspace(5.0, 2.0, order)]
+        starts = [sign * np.linspace(*ends, order) for sign in (np.ones(order), signs, -signs)
+                  for ends in ((2.0, 10.0), (10.0, 2.0), (20.0, 2.0), (5.0, 2.0))]
     else:
         starts = [np.asarray(alpha0, dtype=float)]
 
     def make(p):
         alpha = p[order:2 * order]
         beta = np.full(order, p[-1] if fit_beta else beta0)
-        return Hyperfoam(np.sign(alpha) * np.exp(p[:order]), alpha, beta, density)
+        return Hyperfoam(np.sign(alpha) * np.exp(np.clip(p[:order], -60.0, 60.0)), alpha, beta, density)
 
     residuals = _residuals(make, uniaxial, planar, volumetric)
     best = None
