@@ -63,7 +63,7 @@ def test_force_is_pure_and_state_untouched():
     np.testing.assert_array_equal(f_a, f_b)
     for name, value in kept.items():
         np.testing.assert_array_equal(getattr(s1, name), value)
-    assert np.all(s0.segment == -1) and np.all(s1.segment[s1.status > 0] >= 0)
+    assert np.all(s0.status == 0) and np.all(s0.slip == 0) and np.all(s1.segment[s1.status > 0] >= 0)
 
 
 def test_reused_search_gives_the_same_forces_as_a_fresh_search():
@@ -126,10 +126,11 @@ def test_stick_then_slip_on_a_flat_master():
 
 def test_stick_point_is_carried_across_segments():
     """A node stuck at a shear near the limit keeps its force when it moves onto the next segment."""
-    contact, points = flat_master(n_master=3, n_slave=2, friction=0.5)  # two 1 m segments
+    _, points = flat_master(n_master=3, n_slave=2, friction=0.5)  # two 1 m segments
+    points[3:, 0] = [-0.001, 0.4]                              # slaves start at these x
+    contact = PenaltyContact([3, 4], [[0, 1], [1, 2]], points, 1.0, 1e6, 0.5)
     x = points.copy()
     x[contact.slave_nodes, 1] -= 1e-2                          # elastic slip limit 5 mm
-    x[contact.slave_nodes, 0] = [-0.001, 0.4]
     _, state = contact.force(x, 0.0, contact.initial_state())
     x[contact.slave_nodes, 0] += 2e-3                          # node 0 crosses x = 0
     f, trial = contact.force(x, 0.0, state)
@@ -157,3 +158,16 @@ def test_damped_contact_tangent_matches_finite_differences():
     _, before = damped.force(x, 1e-3, damped.initial_state())
     x[damped.slave_nodes] += [2e-4, 1e-3]
     assert problems.fd_tangent_error(damped, x, before, dt=1e-3) < 1e-6
+
+
+def test_contact_present_at_the_start_sticks_where_it_was():
+    """A node that starts on the master (gap 0) and is then pressed and dragged feels friction
+    from the first call on, and the tangent is consistent with that."""
+    contact, points = flat_master(friction=0.5)
+    x = points.copy()
+    x[contact.slave_nodes] += [1e-4, -1e-3]
+    state = contact.initial_state()
+    f, trial = contact.force(x, 0.0, state)
+    assert np.all(trial.status == STICK)
+    np.testing.assert_allclose(-f[contact.slave_nodes, 0], contact.k_tangent * 1e-4)
+    assert problems.fd_tangent_error(contact, x, state) < 1e-6

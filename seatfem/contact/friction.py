@@ -44,11 +44,16 @@ class FrictionResult:
     slipping: np.ndarray           # bool
     slip_increment: np.ndarray     # Δγ, m (0 in stick)
     stick_xi: np.ndarray           # updated ξ₀
+    fresh: np.ndarray              # bool: stick point set in this very call (F_T ≡ 0, no stiffness)
 
 
 def return_mapping(normal_force: np.ndarray, xi: np.ndarray, stick_xi: np.ndarray,
-                   length: np.ndarray, k_tangent: np.ndarray, friction: float) -> FrictionResult:
+                   length: np.ndarray, k_tangent: np.ndarray, friction: float,
+                   fresh: np.ndarray | None = None) -> FrictionResult:
     """Coulomb return mapping of the trial force ``−k_T (ξ − ξ₀) L`` (all arrays ``(p,)``).
+
+    ``fresh`` marks pairs whose stick point is placed at the current ξ in this call (a contact
+    that appeared from nowhere): their force is zero whatever x is, so they add no stiffness.
 
     >>> r = return_mapping(np.array([10.0]), np.array([0.6]), np.array([0.5]), np.array([1.0]),
     ...                    np.array([1000.0]), 0.5)
@@ -61,7 +66,8 @@ def return_mapping(normal_force: np.ndarray, xi: np.ndarray, stick_xi: np.ndarra
     force = np.where(slipping, np.sign(trial) * limit, trial)
     slip_increment = np.where(slipping, (np.abs(trial) - limit) / k_tangent, 0.0)
     new_stick = xi + force / (k_tangent * length)
-    return FrictionResult(force, slipping, slip_increment, new_stick)
+    fresh = np.zeros(xi.shape, dtype=bool) if fresh is None else np.asarray(fresh, dtype=bool)
+    return FrictionResult(force, slipping, slip_increment, new_stick, fresh)
 
 
 def pair_forces(kin: PairKinematics, normal_force: np.ndarray, result: FrictionResult,
@@ -83,6 +89,7 @@ def pair_tangent(kin: PairKinematics, normal_force: np.ndarray, k_normal: np.nda
     slip = result.slipping[:, None]
     d_tangential = np.where(slip, (friction * np.sign(F_T))[:, None] * d_normal,
                             -k_tangent[:, None] * T)
+    d_tangential[result.fresh & ~result.slipping] = 0.0
     d_c = np.where(slip, -d_tangential / (k_tangent * L)[:, None]
                    + (F_T / (k_tangent * L ** 2))[:, None] * kin.d_length, kin.d_xi)
     geometric = (outer(kin.d_xi, kin.d_length) + L[:, None, None] * kin.h_xi

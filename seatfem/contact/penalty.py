@@ -8,7 +8,8 @@ Slave nodes (the cushion top) are kept out of master segments (the body's skin).
    one wins. Inside a segment the gap is ``g = (x_s − x_1)·n``; where the nearest point is a
    vertex (the fan behind a concave corner) the pair becomes point-to-point with the sign of the
    vertex pseudo-normal, so that the force turns continuously round the corner and no
-   penetration is missed. Past the end of an open chain there is no contact.
+   penetration is missed. Past the end of an open chain (beyond a small extension) there is
+   no contact.
 3. *forces* — normal pressure ``p = ε·(−g)`` (ε the penalty in Pa/m), nodal force
    ``F_N = p ℓ h`` (ℓ tributary length of the slave node on the reference surface, h the
    thickness), shared between the master nodes by the shape functions; Coulomb friction by
@@ -21,6 +22,7 @@ nodes, ``(n_points, 2)``; :meth:`PenaltyContact.tangent` returns ``K = ∂f/∂x
 from __future__ import annotations
 
 import warnings
+from dataclasses import replace
 
 import numpy as np
 import scipy.sparse as sp
@@ -69,6 +71,10 @@ class PenaltyContact:
         master edge (a penetration beyond half an element already warns).
     reuse_distance : float, optional
         Node motion that triggers a new search, m; default a quarter of the shortest edge.
+    end_extension : float
+        At an open end of the master chain the end segment is extended by this fraction of
+        its length (default 0.01), so that a slave node exactly at a corner of the master (a
+        punch edge) does not drop in and out of contact under round-off rotations.
     damping : float or (k,) array, optional
         Normal contact damping c, Pa per (m/s) of gap closing rate (default 0). It damps the
         bounce of a node on its penalty spring in explicit runs; see
@@ -81,7 +87,7 @@ class PenaltyContact:
     def __init__(self, slave_nodes, master_edges, reference_points, thickness: float, penalty,
                  friction: float = 0.5, *, tangential_penalty=None, slave_edges=None, tributary=None,
                  search_distance: float | None = None, reuse_distance: float | None = None,
-                 damping=0.0, warn_penetration: bool = True):
+                 end_extension: float = 0.01, damping=0.0, warn_penetration: bool = True):
         points = np.asarray(reference_points, dtype=float)
         self.slave_nodes = np.asarray(slave_nodes, dtype=np.int64).ravel()
         if self.slave_nodes.size == 0:
@@ -114,6 +120,7 @@ class PenaltyContact:
         self.c_normal = damping * self.tributary * self.thickness                # N s/m
         self.n_points = points.shape[0]
         self._reference_arc = self.surface.arc_length(points)[:2]
+        self._reference_points = points.copy()
         master_length = np.linalg.norm(points[self.master_edges[:, 1]]
                                        - points[self.master_edges[:, 0]], axis=1)
         longest = max(float(master_length.max()), float(self.element_size.max()))
@@ -124,12 +131,17 @@ class PenaltyContact:
         reuse = (0.25 * shortest if reuse_distance is None
                  else check_range("reuse_distance", reuse_distance, 0.0))
         self.search = SegmentSearch(self.master_edges, self.slave_nodes, self.search_distance, reuse)
+        self.end_extension = check_range("end_extension", end_extension, 0.0, 0.5)
         self.warn_penetration = bool(warn_penetration)
         self._warned: set[int] = set()
 
     # -- public interface ---------------------------------------------------------------------
     def initial_state(self) -> ContactState:
-        return ContactState.empty(self.slave_nodes.size, *self._reference_arc)
+        """State at t = 0: nothing accumulated; every slave node near the master has its foot
+        point in the reference configuration, so a contact present at the start sticks there."""
+        empty = ContactState.empty(self.slave_nodes.size, *self._reference_arc)
+        _, trial = self.force(self._reference_points, 0.0, empty)
+        return replace(empty, segment=trial.segment, stick_xi=trial.stick_xi, gap=trial.gap)
 
     def nodal_stiffness(self) -> np.ndarray:
         """Penalty spring of each slave node, ``max(k_N, k_T)`` in N/m, (k,)."""
@@ -170,8 +182,11 @@ class PenaltyContact:
         seg, xi_raw, distance, line_gap = closest_segment(x, self.master_edges, self.slave_nodes,
                                                           self.search.candidates(x))
         near = distance <= self.search_distance
-        inside = near & (xi_raw >= 0.0) & (xi_raw <= 1.0)
-        at_start, at_end = near & (xi_raw < 0.0), near & (xi_raw > 1.0)
+        # at an open end of the chain the end segment reaches a little further (end_extension)
+        low = np.where(self.surface.previous[seg] < 0, -self.end_extension, 0.0)
+        high = np.where(self.surface.next[seg] < 0, 1.0 + self.end_extension, 1.0)
+        inside = near & (xi_raw >= low) & (xi_raw <= high)
+        at_start, at_end = near & (xi_raw < low), near & (xi_raw > high)
         neighbour = np.where(at_start, self.surface.previous[seg], self.surface.next[seg])
         vertex = (at_start | at_end) & (neighbour >= 0)   # open chain ends: no contact
         out = _Pairs(self.slave_nodes.size, state)
@@ -226,7 +241,7 @@ class PenaltyContact:
         fn, k_eff, damping_force = self._normal_force(j, kin.gap, dt, state)
         stick_xi = self._stick_points(state, j, seg[j], kin.xi)
         result = return_mapping(fn, kin.xi, stick_xi, kin.length, self.k_tangent[j],
-                                self.friction)
+                                self.friction, fresh=state.segment[j] < 0)
         f6 = pair_forces(kin, fn, result, self.k_tangent[j])
         out.normal[j], out.tangential[j] = fn, result.tangential_force
         out.segment[j], out.stick_xi[j] = seg[j], result.stick_xi

@@ -205,3 +205,39 @@ def incline_slides():
 
 
 PROBLEMS = [contact_patch_test, sliding_block_stops, incline_sticks, incline_slides]
+
+
+def rigid_weight_on_block():
+    """A rigid 27.3 kg weight resting on an elastic block: total contact force = M g (0.1 %).
+
+    The weight is a rigid body made of the nodes of a small rectangle (no elements) with the
+    paper's ischial-tuberosity point mass; its bottom edge is the master, the block's top the
+    slave, μ = 0.5. It starts 1 µm deep in the block so that the static start is not singular;
+    x, y and θ of the weight are all free (stick holds it sideways).
+    """
+    from seatfem.integrators.static import Static
+    from seatfem.model import RigidBody
+
+    E, nu, width, height, mass = 1.0e5, 0.3, 0.2, 0.1, 27.3
+    block = rectangle(width, height, 8, 4, part="block")
+    weight = rectangle(0.1, 0.02, 4, 1, origin=(0.05, height - 1.0e-6), part="weight")
+    offset = block.n_points
+    mesh = Mesh(np.vstack([block.points, weight.points]),
+                [block.blocks[0], CellBlock("quad4", weight.blocks[0].cells + offset, "weight")],
+                dict(block.node_sets), dict(block.side_sets))
+    material = LinearElastic(E, nu, 1000.0)
+    penalty = 10.0 * (material.bulk_modulus + 4.0 * material.shear_modulus / 3.0) / (height / 4)
+    contact = PenaltyContact(block.node_sets["top"], weight.side_sets["bottom"] + offset,
+                             mesh.points, 1.0, penalty, 0.5, slave_edges=block.side_sets["top"])
+    rigid = RigidBody("weight", np.arange(offset, mesh.n_points), point_mass_kg=mass)
+    model = Model(mesh, [Body(mesh, "block", Quad4(), material)], rigid_bodies=[rigid],
+                  contacts=[contact], dirichlet=[Dirichlet(block.node_sets["bottom"], 0),
+                                                 Dirichlet(block.node_sets["bottom"], 1)])
+    result = Static(model, steps=1).solve(1.0)     # gravity is constant: one increment
+    report = contact.report(model.current_positions(result.q), result.state.contacts[0])
+    return Record("rigid_weight_contact_force", report.total_normal_force, mass * G, 1.0e-3,
+                  unit="N", note=f"Static, 8x4 Quad4 block, μ = 0.5; tangential total "
+                                 f"{report.total_tangential_force:.2e} N")
+
+
+PROBLEMS.append(rigid_weight_on_block)
