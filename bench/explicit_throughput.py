@@ -1,0 +1,211 @@
+"""Cost of one explicit central-difference increment on the study's materials, with contact on.
+
+A muscle block (Quad4R, polynomial + Prony, ``muscle()``) pressed by gravity and a top load
+into a cushion (Quad4R, SAF 6060 hyperfoam + Prony, ``saf6060()``) through penalty contact
+with friction; cushion base fixed. Half the elements in each part. For each size the run first
+settles 20 increments into contact, then times runs of ``--increments`` and of twice as many
+increments of ``CentralDifference`` (stable step re-estimated every 100 increments): their
+difference is the cost of that many increments without the start-up of a run. It reports µs per
+element-cycle; a least-squares fit of ``log(time per increment)`` on ``log(n_elements)`` gives
+the growth exponent. The breakdown times each part of the increment alone at the state reached
+(median of repeats): material calls, the rest of the bodies (kinematics, hourglass, bulk
+viscosity, scatter), contact, the model's reduction to generalised dofs and its loads; the
+stable-step estimates and the integrator's own vector work are measured inside a run, by timing
+every call the integrator makes to the model and taking what is left.
+
+Run: ``python bench/explicit_throughput.py [--elements 1000,10000,50000,100000]
+[--increments 40] [--repeats 3]``. The last line printed is one JSON object.
+"""
+
+from __future__ import annotations
+
+import os
+
+# one core, as the throughput goal states (and threaded BLAS dots oversubscribe a busy machine)
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import math  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from seatfem.contact import PenaltyContact  # noqa: E402
+from seatfem.elements import Quad4R  # noqa: E402
+from seatfem.integrators.central_difference import CentralDifference  # noqa: E402
+from seatfem.integrators.solution import initial_state  # noqa: E402
+from seatfem.materials import muscle, saf6060  # noqa: E402
+from seatfem.mesh import CellBlock, Mesh, rectangle  # noqa: E402
+from seatfem.model import Body, Dirichlet, Model, NodalLoad  # noqa: E402
+
+
+
+def stacked_mesh(n_elements: int, width: float = 0.5, cushion: float = 0.08,
+                 tissue: float = 0.08) -> Mesh:
+    """Cushion below, muscle above, touching at y = cushion, each with n_elements/2 quads."""
+    ny = max(1, round(math.sqrt(n_elements / 2 * cushion / width)))
+    nx = max(1, round(n_elements / 2 / ny))
+    low = rectangle(width, cushion, nx, ny, part="cushion")
+    high = rectangle(width, tissue, nx, ny, origin=(0.0, cushion), part="muscle")
+    offset = low.n_points
+    points = np.vstack([low.points, high.points])
+    blocks = [CellBlock("quad4", low.blocks[0].cells, "cushion"),
+              CellBlock("quad4", high.blocks[0].cells + offset, "muscle")]
+    node_sets = {"cushion_bottom": low.node_sets["bottom"], "cushion_top": low.node_sets["top"],
+                 "muscle_top": high.node_sets["top"] + offset}
+    side_sets = {"muscle_bottom": high.side_sets["bottom"] + offset}
+    return Mesh(points, blocks, node_sets, side_sets)
+
+
+def build(n_elements: int):
+    mesh = stacked_mesh(n_elements)
+    foam, tissue = saf6060(), muscle()
+    bodies = [Body(mesh, "cushion", Quad4R(), foam), Body(mesh, "muscle", Quad4R(), tissue)]
+    cell = float(np.sqrt(mesh.areas().min()))
+    modulus = foam.bulk_modulus + 4.0 / 3.0 * foam.shear_modulus       # instantaneous
+    contact = PenaltyContact(mesh.node_sets["cushion_top"], mesh.side_sets["muscle_bottom"],
+                             mesh.points, 1.0, penalty=10.0 * modulus / cell, friction=0.5,
+                             warn_penetration=False)
+    top = mesh.node_sets["muscle_top"]
+    model = Model(mesh, bodies, contacts=[contact], dirichlet=[
+        Dirichlet(mesh.node_sets["cushion_bottom"], 0), Dirichlet(mesh.node_sets["cushion_bottom"], 1)],
+        loads=[NodalLoad(top, 1, -2000.0 * 0.5 / top.size)])
+    return model
+
+
+class TimedSystem:
+    """Forwards every call to ``system`` and adds up the seconds spent in each method, so that
+    what is left of a run's wall time is the integrator's own work."""
+
+    timed = ("internal_force", "external_force", "prescribed", "stable_time_step")
+
+    def __init__(self, system):
+        self.system, self.seconds = system, dict.fromkeys(self.timed, 0.0)
+
+    def __getattr__(self, name):
+        attribute = getattr(self.system, name)
+        if name not in self.timed:
+            return attribute
+
+        def call(*args):
+            start = time.perf_counter()
+            result = attribute(*args)
+            self.seconds[name] += time.perf_counter() - start
+            return result
+        return call
+
+
+def median(fun, repeats: int) -> float:
+    fun()
+    samples = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fun()
+        samples.append(time.perf_counter() - start)
+    return float(np.median(samples))
+
+
+def deformation_gradients(body, u: np.ndarray) -> np.ndarray:
+    """``F = I + Σ_a u_a ⊗ ∇₀N_a`` at the body's quadrature points, ``(n_el, n_qp, 3, 3)`` with
+    ``F_zz = 1``, from the nodal displacements ``u (n_points, 2)`` (computed here, independently
+    of the body's internals, to time the material on the states the run reached)."""
+    X = body.reference                                                 # (n_el, n_en, 2)
+    dN = body.element.shape_gradients(body.element.quadrature_points)  # (n_qp, n_en, 2)
+    jac = np.einsum("eai,qaj->eqij", X, dN)                            # dX/dξ
+    grad = np.einsum("qaj,eqji->eqai", dN, np.linalg.inv(jac))          # ∂N/∂X
+    F = np.zeros(grad.shape[:2] + (3, 3))
+    F[..., :2, :2] = np.einsum("eai,eqaj->eqij", u[body.cells], grad)
+    F[..., 0, 0] += 1.0
+    F[..., 1, 1] += 1.0
+    F[..., 2, 2] = 1.0
+    return F
+
+
+def breakdown(model, state, repeats: int) -> dict[str, float]:
+    """Seconds per call of each part of one increment at ``state``."""
+    q, v, s = state.q, state.qdot, state.system_state
+    dt = state.time_step
+    u, w = model.dofs.nodal(q), model.dofs.nodal_velocity(q, v)
+    x = model.current_positions(q)
+    parts = {"model_internal_force": median(lambda: model.internal_force(q, v, dt, s), repeats)}
+    material = bodies = 0.0
+    for body, body_state in zip(model.bodies, s.bodies):
+        F = deformation_gradients(body, u)
+        material += median(lambda: body.material.first_piola_kirchhoff(F, body_state.material, dt),
+                           repeats)
+        bodies += median(lambda: body.internal_force(u, w, dt, body_state), repeats)
+    contact = sum(median(lambda: c.force(x, dt, cs), repeats)
+                  for c, cs in zip(model.contacts, s.contacts))
+    parts["material"] = material
+    parts["body_rest"] = bodies - material        # kinematics, hourglass, bulk viscosity, scatter
+    parts["contact"] = contact
+    parts["model_reduction"] = parts["model_internal_force"] - bodies - contact
+    parts["loads_and_bcs"] = median(lambda: (model.external_force(q, 0.0), model.prescribed(0.0)),
+                                    repeats)
+    return parts
+
+
+def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
+    model = build(n_elements)
+    n_el = sum(b.n_elements for b in model.bodies)
+    start = initial_state(model)
+    dt = CentralDifference().safety_factor * model.stable_time_step(start.q, start.system_state)
+    cd = CentralDifference(reestimate_every=100)
+    settled = cd.advance(model, start, 20 * dt)                        # into contact
+    samples, shares = [], []
+    for _ in range(repeats):   # the difference of two run lengths removes the start-up cost
+        t0 = time.perf_counter()
+        short = cd.advance(model, settled, settled.time + increments * dt)
+        t1 = time.perf_counter()
+        timed = TimedSystem(model)
+        end = cd.advance(timed, settled, settled.time + 2 * increments * dt)
+        t2 = time.perf_counter()
+        extra = (end.increment - settled.increment) - (short.increment - settled.increment)
+        samples.append(((t2 - t1) - (t1 - t0)) / extra)
+        n_inc = end.increment - settled.increment
+        shares.append({"integrator": ((t2 - t1) - sum(timed.seconds.values())) / n_inc,
+                       "stable_step_estimate": timed.seconds["stable_time_step"] / n_inc})
+    per_increment = float(np.median(samples))
+    parts = breakdown(model, end, 3 * repeats)
+    for key in shares[0]:
+        parts[key] = float(np.median([share[key] for share in shares]))
+    in_contact = int(np.sum(model.contacts[0].report(model.current_positions(end.q),
+                                                     end.system_state.contacts[0]).pressure > 0))
+    figures = {"n_elements": n_el, "s_per_increment": per_increment,
+               "us_per_element_cycle": 1e6 * per_increment / n_el,
+               "slave_nodes_in_contact": in_contact, "stable_step_s": dt / 0.9}
+    figures.update({f"{k}_us_per_element": 1e6 * t / n_el for k, t in parts.items()})
+    return figures
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--elements", default="1000,10000,50000,100000")
+    parser.add_argument("--increments", type=int, default=40)
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+    rows = [run(int(n), args.increments, args.repeats) for n in args.elements.split(",")]
+    for r in rows:
+        print(f"{r['n_elements']:7d} elements: {r['us_per_element_cycle']:.3f} µs/element-cycle "
+              f"({1e3 * r['s_per_increment']:.2f} ms/increment, {r['slave_nodes_in_contact']} "
+              f"slaves in contact) | material {r['material_us_per_element']:.3f}, body rest "
+              f"{r['body_rest_us_per_element']:.3f}, contact {r['contact_us_per_element']:.3f}, "
+              f"model reduction {r['model_reduction_us_per_element']:.3f}, loads/BCs "
+              f"{r['loads_and_bcs_us_per_element']:.3f}, stable-step estimate "
+              f"{r['stable_step_estimate_us_per_element']:.3f}, integrator "
+              f"{r['integrator_us_per_element']:.3f} µs/element")
+    n = np.array([r["n_elements"] for r in rows], dtype=float)
+    t = np.array([r["s_per_increment"] for r in rows])
+    exponent = float(np.polyfit(np.log(n), np.log(t), 1)[0]) if len(rows) > 1 else float("nan")
+    print(f"growth exponent (time per increment ~ n^k): k = {exponent:.3f}")
+    summary = {"growth_exponent": exponent}
+    for r in rows:
+        tag = f"n{r['n_elements']}"
+        summary.update({f"{key}_{tag}": value for key, value in r.items() if key != "n_elements"})
+    print(json.dumps(summary))
+
+
+if __name__ == "__main__":
+    main()
