@@ -24,8 +24,10 @@ from seatfem.elements import Element, Quad4R
 from seatfem.errors import check_range
 from seatfem.model.bulk_viscosity import BulkViscosity
 from seatfem.model.hourglass import HourglassControl
-from seatfem.model.kinematics import (check_orientation, det2, gradient_operator,
-                                      in_plane_deformation_gradient, inv2, plane_strain,
+from seatfem.model.element_kernels import (component_major, corner_areas,
+                                           deformation_gradient, gather, nodal_forces,
+                                           nodal_gradient)
+from seatfem.model.kinematics import (check_orientation, gradient_operator, inv2,
                                       reference_geometry)
 from seatfem.model.scatter import Scatter
 from seatfem.model.time_step import (eigenvalue_time_steps, quad_time_steps,
@@ -95,7 +97,11 @@ class Body:
         geometry = reference_geometry(self.reference, element.shape_gradients(rule[0]), rule[1],
                                       self.thickness, first_element=self.first_element, part=part)
         self.gradients, self.volumes = geometry.gradients, geometry.volumes
-        self._gradients_t = np.ascontiguousarray(np.swapaxes(self.gradients, -1, -2))  # (…, 2, n_en)
+        # component-major copies for the hot path (see element_kernels)
+        self._cells_t = np.ascontiguousarray(self.cells.T)                 # (n_en, n_el)
+        self._gradients_t = component_major(self.gradients)               # (2, n_qp, n_en, n_el)
+        self._volumes_t = component_major(self.volumes)                   # (n_qp, n_el)
+        self._reference_t = component_major(self.reference)               # (2, n_en, n_el)
         self._operator = None                                             # B, built on first use
         self._zero_rate = np.zeros(len(self.cells))
         self.scatter = Scatter(self.cells, self.n_points)
@@ -126,28 +132,21 @@ class Body:
                                 wave_speed)
 
     # ----------------------------------------------------------------------------- kinematics
-    def _cells_of(self, w: np.ndarray) -> np.ndarray:
-        """Nodal values ``w (n_points, 2)`` gathered per element: ``(n_el, n_en, 2)``."""
-        return np.take(w, self.cells, axis=0)
-
-    def _deformation(self, u_cells: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``F2 (n_el, n_qp, 2, 2)`` and ``J (n_el, n_qp)``; NumericalFailure if inverted."""
-        F2 = in_plane_deformation_gradient(self.gradients, u_cells)
-        J = det2(F2)
-        check_orientation(J, self.first_element, self.part)
+    def _kinematics(self, u: np.ndarray):
+        """``u_t (2, n_en, n_el)``, ``F (n_el, n_qp, 3, 3)`` with its view ``Ft (3, 3, n_qp,
+        n_el)``, and ``J (n_qp, n_el)``; NumericalFailure if an element is inverted."""
+        u_t = gather(u, self._cells_t)
+        F, Ft = deformation_gradient(self._gradients_t, u_t)
+        J = Ft[0, 0] * Ft[1, 1] - Ft[0, 1] * Ft[1, 0]
+        check_orientation(J.T, self.first_element, self.part)
         if self.element.cell_type == "quad4":                        # corners too (Quad4R)
-            x = self.reference + u_cells
-            X, Y = x[..., 0], x[..., 1]                                 # (n_el, 4) each
-            corner = np.empty_like(X)
-            for a in range(4):                    # (x_(a+1) − x_a) × (x_(a−1) − x_a), 4 corners
-                n, p = (a + 1) % 4, (a + 3) % 4
-                corner[:, a] = ((X[:, n] - X[:, a]) * (Y[:, p] - Y[:, a])
-                                - (Y[:, n] - Y[:, a]) * (X[:, p] - X[:, a]))
-            check_orientation(corner, self.first_element, self.part, "corner area")
-        return F2, J
+            corner = corner_areas(self._reference_t + u_t)
+            check_orientation(corner.T, self.first_element, self.part, "corner area")
+        return u_t, F, Ft, J
 
     def _lengths(self, x: np.ndarray) -> np.ndarray:
-        """Characteristic element length ``L_e = c_d Δt_e`` (n_el,) in the configuration ``x``."""
+        """Characteristic element length ``L_e = c_d Δt_e`` (n_el,) in the configuration ``x``
+        ``(n_el, n_en, 2)``."""
         if self.element.time_step_formula == "quad4":
             return quad_time_steps(x, 1.0)
         if self.element.time_step_formula == "tri3":
@@ -155,53 +154,45 @@ class Body:
         area = self.volumes.sum(axis=1) / self.thickness
         return np.sqrt(area) / 2.0
 
-    def _bulk_viscous(self, u_cells, v_cells, F, F2, J, mat_state, with_damping):
-        """Bulk-viscous ``P = J p F⁻ᵀ = p cof F`` ``(n_el, n_qp, 2, 2)``, element-mean rate
+    def _bulk_viscous(self, u_t, v_t, F, Ft, J, mat_state, with_damping):
+        """Bulk-viscous ``dV · P = dV · p cof F`` ``(2, 2, n_qp, n_el)``, element-mean rate
         ``(n_el,)``, power (W) and, ``with_damping``, the element damping matrices.
 
         ``ε̇_vol = tr(Ḟ F⁻¹) = (Ḟ : cof F) / J`` with ``cof F = J F⁻ᵀ`` — no inverse needed.
         """
-        Fdot = in_plane_deformation_gradient(self.gradients, v_cells)
-        Fdot[..., 0, 0] -= 1.0
-        Fdot[..., 1, 1] -= 1.0                                             # Ḟ has no identity
-        cof = np.empty_like(F2)
-        cof[..., 0, 0], cof[..., 1, 1] = F2[..., 1, 1], F2[..., 0, 0]
-        cof[..., 0, 1], cof[..., 1, 0] = -F2[..., 1, 0], -F2[..., 0, 1]
-        rate = (Fdot * cof).sum(axis=(-1, -2)) / J
-        wave = np.sqrt(self.material.dilatational_modulus(F, mat_state) / self.density)
-        length = self._lengths(self.reference + u_cells)[:, None]
+        Fd = nodal_gradient(self._gradients_t, v_t)                        # Ḟ (2, 2, n_qp, n_el)
+        cof = np.stack([np.stack([Ft[1, 1], -Ft[1, 0]]), np.stack([-Ft[0, 1], Ft[0, 0]])])
+        rate = (Fd * cof).sum(axis=(0, 1)) / J                             # (n_qp, n_el)
+        modulus = self.material.dilatational_modulus(F, mat_state).T
+        wave = np.sqrt(modulus / self.density)
+        x = np.moveaxis(self._reference_t + u_t, (0, 1, 2), (2, 1, 0))     # (n_el, n_en, 2)
+        length = self._lengths(x)
         bv = self.bulk_viscosity
         p = bv.pressure(rate, self.density, wave, length)
-        JdV = J * self.volumes
+        JdV = J * self._volumes_t
         power = float(np.vdot(p * rate, JdV))
         C = None
         if with_damping:
-            slope = bv.pressure_slope(rate, self.density, wave, length) * JdV
-            current = self.gradients @ (np.swapaxes(cof, -1, -2) / J[..., None, None])  # ∂N/∂x
+            slope = (bv.pressure_slope(rate, self.density, wave, length) * JdV).T   # (n_el, n_qp)
+            inv_t = np.moveaxis(cof / J, (0, 1, 2, 3), (3, 2, 1, 0))        # F⁻¹ (n_el, n_qp, 2, 2)
+            current = self.gradients @ inv_t                                # ∂N_a/∂x_j
             C = np.einsum("eqai,eqbk,eq->eaibk", current, current, slope, optimize=True)
             C = C.reshape(self.n_elements, 2 * self.element.n_nodes, -1)
-        return p[..., None, None] * cof, rate.mean(axis=1), power, C
+        return (p * self._volumes_t) * cof, rate.mean(axis=0), power, C
 
-    def _forces(self, u_cells, v_cells, F, F2, J, P, mat_state, with_damping=False):
-        """Element forces ``(n_el, n_en, 2)``, optional damping matrices, and the trial state.
-
-        ``f_e,ai = Σ_q dV (P_i1 ∂N_a/∂X_1 + P_i2 ∂N_a/∂X_2)``.
-        """
-        P2 = P[..., :2, :2] * self.volumes[..., None, None]                # dV P (copy)
+    def _forces(self, u_t, v_t, F, Ft, J, P, mat_state, with_damping=False):
+        """Component-major element forces ``(2, n_en, n_el)``, optional damping matrices
+        ``(n_el, 2 n_en, 2 n_en)`` and the trial state."""
+        stress_volume = P.transpose(2, 3, 1, 0)[:2, :2] * self._volumes_t   # dV P (2, 2, q, e)
         rate, power_bv, C = self._zero_rate, 0.0, None
-        if self.bulk_viscosity is not None and v_cells is not None and v_cells.any():
-            Pbv, rate, power_bv, C = self._bulk_viscous(u_cells, v_cells, F, F2, J, mat_state,
-                                                        with_damping)
-            P2 += Pbv * self.volumes[..., None, None]
-        gx, gy = self._gradients_t[..., 0, :], self._gradients_t[..., 1, :]  # (n_el, n_qp, n_en)
-        fe = np.empty(u_cells.shape)
-        for i in range(2):
-            fi = P2[..., i, 0, None] * gx + P2[..., i, 1, None] * gy
-            fe[..., i] = fi[:, 0] if fi.shape[1] == 1 else fi.sum(axis=1)
+        if self.bulk_viscosity is not None and v_t is not None and v_t.any():
+            extra, rate, power_bv, C = self._bulk_viscous(u_t, v_t, F, Ft, J, mat_state,
+                                                          with_damping)
+            stress_volume += extra
+        fe = nodal_forces(stress_volume, self._gradients_t)
         energy_hg = power_hg = 0.0
         if self.hourglass is not None and self.hourglass.active:
-            v_hg = np.zeros_like(u_cells) if v_cells is None else v_cells
-            f_hg, energy_hg, power_hg = self.hourglass.force(u_cells, v_hg)
+            f_hg, energy_hg, power_hg = self.hourglass.force(u_t, v_t)
             fe += f_hg
             if with_damping and self.hourglass.form == "viscous":
                 C = self.hourglass.matrix() if C is None else C + self.hourglass.matrix()
@@ -216,12 +207,10 @@ class Body:
     def internal_force(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState
                        ) -> tuple[np.ndarray, BodyState]:
         """``f_int (n_points, 2)`` in N and the trial state; ``u``, ``v`` are ``(n_points, 2)``."""
-        u_cells = self._cells_of(u)
-        v_cells = None if v is None else self._cells_of(v)
-        F2, J = self._deformation(u_cells)
-        F = plane_strain(F2)
+        u_t, F, Ft, J = self._kinematics(u)
+        v_t = None if v is None else gather(v, self._cells_t)
         P, mat_state = self.material.first_piola_kirchhoff(F, state.material, dt)
-        fe, _, trial = self._forces(u_cells, v_cells, F, F2, J, P, mat_state)
+        fe, _, trial = self._forces(u_t, v_t, F, Ft, J, P, mat_state)
         return self.scatter.vector(fe), trial
 
     def tangent(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState):
@@ -231,12 +220,10 @@ class Body:
         ``K`` is exact at rest; with motion it leaves out the dependence of the bulk-viscous
         pressure on ``u`` (its velocity dependence is ``C``).
         """
-        u_cells = self._cells_of(u)
-        v_cells = None if v is None else self._cells_of(v)
-        F2, J = self._deformation(u_cells)
-        F = plane_strain(F2)
+        u_t, F, Ft, J = self._kinematics(u)
+        v_t = None if v is None else gather(v, self._cells_t)
         P, A, mat_state = self.material.stress_and_tangent(F, state.material, dt)
-        fe, Ce, trial = self._forces(u_cells, v_cells, F, F2, J, P, mat_state, with_damping=True)
+        fe, Ce, trial = self._forces(u_t, v_t, F, Ft, J, P, mat_state, with_damping=True)
         if self._operator is None:
             self._operator = gradient_operator(self.gradients)
         B = self._operator
@@ -259,11 +246,11 @@ class Body:
     def element_time_steps(self, u: np.ndarray, state: BodyState) -> np.ndarray:
         """Stable central-difference step of each element ``(n_el,)`` in s (no safety factor),
         with the current dilatational speed and the bulk-viscosity reduction."""
-        u_cells = u[self.cells]
-        F2, J = self._deformation(u_cells)
-        modulus = self.material.dilatational_modulus(plane_strain(F2), state.material).max(axis=1)
+        _, F, _, J = self._kinematics(u)
+        F2, J = F[..., :2, :2], J.T
+        modulus = self.material.dilatational_modulus(F, state.material).max(axis=1)
         wave = np.sqrt(modulus / self.density)
-        x = self.reference + u_cells
+        x = self.reference + u[self.cells]
         formula = self.element.time_step_formula
         if formula == "quad4":
             dt = quad_time_steps(x, wave)
@@ -286,8 +273,8 @@ class Body:
 
     def cauchy_stress(self, u: np.ndarray, state: BodyState) -> np.ndarray:
         """Cauchy stress ``(n_el, n_qp, 3, 3)`` in Pa at the quadrature points."""
-        F2, _ = self._deformation(u[self.cells])
-        return self.material.cauchy_stress(plane_strain(F2), state.material)
+        _, F, _, _ = self._kinematics(u)
+        return self.material.cauchy_stress(F, state.material)
 
     def von_mises(self, u: np.ndarray, state: BodyState) -> np.ndarray:
         """von Mises stress ``(n_el,)`` in Pa of the volume-averaged element stress,

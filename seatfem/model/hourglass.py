@@ -41,6 +41,7 @@ class HourglassControl:
     def __init__(self, gamma: np.ndarray, b: np.ndarray, volume: np.ndarray, form: str | None,
                  coefficient: float, shear_modulus: float, density: float, wave_speed: float):
         self.gamma, self.form = gamma, form
+        self._gamma_t = np.ascontiguousarray(gamma.T)                      # (4, n_el)
         bb = np.einsum("eaj,eaj->e", b, b)
         c = 0.0 if form is None else coefficient
         if form == "stiffness":
@@ -52,18 +53,20 @@ class HourglassControl:
     def active(self) -> bool:
         return self.form is not None
 
-    def amplitudes(self, w_cells: np.ndarray) -> np.ndarray:
-        """``q = γ · w`` for nodal vectors ``w_cells (n_el, 4, 2)``: returns ``(n_el, 2)``."""
-        g = self.gamma
-        return (g[:, 0, None] * w_cells[:, 0] + g[:, 1, None] * w_cells[:, 1]
-                + g[:, 2, None] * w_cells[:, 2] + g[:, 3, None] * w_cells[:, 3])
+    def amplitudes(self, w_t: np.ndarray) -> np.ndarray:
+        """``q = γ · w`` for nodal vectors ``w_t (2, 4, n_el)`` (component-major): ``(2, n_el)``."""
+        g = self._gamma_t
+        return g[0] * w_t[:, 0] + g[1] * w_t[:, 1] + g[2] * w_t[:, 2] + g[3] * w_t[:, 3]
 
-    def force(self, u_cells: np.ndarray, v_cells: np.ndarray) -> tuple[np.ndarray, float, float]:
-        """Element forces ``(n_el, 4, 2)``, stored energy (J) and dissipated power (W)."""
+    def force(self, u_t: np.ndarray, v_t: np.ndarray | None) -> tuple[np.ndarray, float, float]:
+        """Element forces ``(2, 4, n_el)``, stored energy (J) and dissipated power (W) from
+        component-major ``u_t``, ``v_t (2, 4, n_el)`` (``v_t`` None means at rest)."""
         stiff = self.form == "stiffness"
-        q = self.amplitudes(u_cells if stiff else v_cells)
-        Q = self.kappa[:, None] * q                                       # (n_el, 2)
-        f = self.gamma[:, :, None] * Q[:, None, :]
+        if not stiff and v_t is None:
+            return np.zeros_like(u_t), 0.0, 0.0
+        q = self.amplitudes(u_t if stiff else v_t)
+        Q = self.kappa * q                                                # (2, n_el)
+        f = self._gamma_t[None] * Q[:, None]
         work = float(np.vdot(Q, q))
         energy, power = (0.5 * work, 0.0) if stiff else (0.0, work)
         return f, energy, power

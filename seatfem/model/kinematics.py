@@ -110,6 +110,8 @@ def plane_strain(F2: np.ndarray) -> np.ndarray:
 def check_orientation(J: np.ndarray, first_element: int, part: str, what: str = "det F") -> None:
     """Raise :class:`NumericalFailure` at the first element with a value ``≤ 0`` in ``J (n_el, k)``
     (``what`` names the quantity in the message)."""
+    if (J > 0.0).all():
+        return
     bad = np.flatnonzero(~(J > 0.0).all(axis=1))
     if bad.size:
         e = int(bad[0])

@@ -2,8 +2,9 @@
 
 Global dof numbering is ``dof = 2 · node + component``. For a block of cells ``(n_el, n_en)``:
 
-* vectors: every element entry ``f_e[a, i]`` adds into ``f[2 · cells[e, a] + i]`` — one
-  ``np.bincount`` with the precomputed index;
+* vectors: every element entry ``f[i, a, e]`` (component-major, see
+  :mod:`.element_kernels`) adds into ``f[2 · cells[e, a] + i]`` — one ``np.bincount`` with the
+  precomputed index;
 * matrices: the ``(2 n_en)²`` entries of each element matrix land at fixed positions of the
   CSR data array of the assembled matrix. Those positions are found once (sorting the
   ``(row, col)`` keys), so each assembly is one ``np.bincount`` that sums duplicates, plus
@@ -11,7 +12,7 @@ Global dof numbering is ``dof = 2 · node + component``. For a block of cells ``
 
 >>> import numpy as np
 >>> s = Scatter(np.array([[0, 1], [1, 2]]), n_points=3)
->>> s.vector(np.ones((2, 2, 2)))[:, 0].tolist()
+>>> s.vector(np.ones((2, 2, 2)))[:, 0].tolist()   # (component, node, element)
 [1.0, 2.0, 1.0]
 >>> float(s.matrix(np.ones((2, 4, 4))).toarray()[2, 2])
 2.0
@@ -39,7 +40,8 @@ class Scatter:
         n_el, n_en = cells.shape
         self.n_points = n_points
         dofs = (2 * cells[:, :, None] + np.arange(2)).reshape(n_el, 2 * n_en)   # (n_el, nd)
-        self.vector_index = dofs.ravel()
+        self.vector_index = np.ascontiguousarray(np.moveaxis(
+            dofs.reshape(n_el, n_en, 2), (0, 1, 2), (2, 1, 0))).ravel()     # order (i, a, e)
         n_dof = 2 * n_points
         rows = np.repeat(dofs, 2 * n_en, axis=1).ravel()
         cols = np.tile(dofs, (1, 2 * n_en)).ravel()
@@ -50,7 +52,8 @@ class Scatter:
         self.nnz = keys.size
 
     def vector(self, element_vectors: np.ndarray) -> np.ndarray:
-        """Sum ``(n_el, n_en, 2)`` element vectors into nodal vectors ``(n_points, 2)``."""
+        """Sum component-major element vectors ``(2, n_en, n_el)`` into nodal vectors
+        ``(n_points, 2)``."""
         out = np.bincount(self.vector_index, weights=element_vectors.ravel(),
                           minlength=2 * self.n_points)
         return out.reshape(self.n_points, 2)
