@@ -106,3 +106,20 @@ def test_bad_steps_are_refused():
         Analysis(chain, [Step("a", 1.0, CentralDifference()), Step("a", 1.0, CentralDifference())])
     with pytest.raises(InputError, match="steps"):
         Analysis(chain, [])
+
+
+def test_energy_components_of_a_foam_settle():
+    """The hourglass springs store energy, the balance closes, and the parts add up."""
+    from seatfem.analysis import energy_components
+
+    model = foam_block(saf6060())
+    result = Analysis(model, [Step("settle", 0.2, CentralDifference())], quiet=True).run()
+    parts = energy_components(result.final)
+    assert parts["drift"] < 0.02 and parts["energy_growth"] < 2.0
+    assert parts["hourglass_stored_J"] >= 0.0
+    assert parts["strain_and_viscous_J"] == pytest.approx(
+        parts["internal_work_J"] - parts["hourglass_stored_J"] - parts["friction_dissipated_J"]
+        - parts["contact_damping_work_J"])
+    # gravity is constant: its work is exactly f_ext · (q − q0), with q0 = 0
+    assert parts["external_work_J"] == pytest.approx(
+        model.external_force(result.final.q, 0.2) @ result.final.q, rel=1e-9)
