@@ -241,3 +241,50 @@ def rigid_weight_on_block():
 
 
 PROBLEMS.append(rigid_weight_on_block)
+
+
+def tied_blocks_traction(n_lower: int, n_upper: int) -> tuple[np.ndarray, float]:
+    """Two blocks tied along y = H (upper bottom = slave), pressed by δ = 10 µm at the top.
+
+    Returns the tie traction at each slave node (Pa, + in compression) and the series-spring
+    reference ``δ/(2H/E* + 1/ε)`` of a uniform state.
+    """
+    from seatfem.contact.tie import PenaltyTie
+    from seatfem.integrators.static import Static
+
+    E, nu, width, H, delta = 1.0e6, 0.3, 1.0, 0.5, 1.0e-5
+    lower = rectangle(width, H, n_lower, 3, part="lower")
+    upper = rectangle(width, H, n_upper, 3, origin=(0.0, H), part="upper")
+    offset = lower.n_points
+    mesh = Mesh(np.vstack([lower.points, upper.points]),
+                [lower.blocks[0], CellBlock("quad4", upper.blocks[0].cells + offset, "upper")])
+    penalty = 10.0 * E / (H / 3)
+    tie = PenaltyTie(upper.node_sets["bottom"] + offset, lower.side_sets["top"], mesh.points, 1.0,
+                     penalty, slave_edges=upper.side_sets["bottom"] + offset)
+    material = LinearElastic(E, nu, 1000.0)
+    left = np.concatenate([lower.node_sets["left"], upper.node_sets["left"] + offset])
+    model = Model(mesh, [Body(mesh, "lower", Quad4(), material),
+                         Body(mesh, "upper", Quad4(), material)],
+                  contacts=[tie], gravity=(0.0, 0.0), dirichlet=[
+                      Dirichlet(lower.node_sets["bottom"], 1), Dirichlet(left, 0),
+                      Dirichlet(upper.node_sets["top"] + offset, 1, Ramp(0.0, 1.0, -delta))])
+    # the problem is linear: the predictor solves it, so ask for an absolute residual
+    result = Static(model, steps=1, force_atol=1.0e-8).solve(1.0)
+    force = tie.report(model.current_positions(result.q))["force"]
+    traction = force[:, 1] * penalty / tie.k_tie                  # f / (ℓ h)
+    return traction, delta / (2.0 * H / (E / (1.0 - nu ** 2)) + 1.0 / penalty)
+
+
+def tie_patch_test():
+    """Tie of nested meshes (12 slave cells on 6 master cells) passes the patch test: uniform
+    traction equal to the series-spring value (1e-4)."""
+    traction, reference = tied_blocks_traction(6, 12)
+    spread = float(np.ptp(traction) / np.mean(traction))
+    err = max(abs(float(np.mean(traction)) - reference) / reference, spread)
+    return Record("tie_patch_test", float(np.mean(traction)), reference, 1.0e-4, error=err,
+                  unit="Pa", note=f"δ = 10 µm; traction spread (max-min)/mean = {spread:.1e}. "
+                                  "Non-nested meshes (4 on 6) do not pass: one-pass node-to-"
+                                  "segment load transfer is not patch-test exact there")
+
+
+PROBLEMS.append(tie_patch_test)
