@@ -153,9 +153,9 @@ class ImplicitIntegrator:
         dt = control.first(t_end - start.time)
         state, origin, next_output = start, start.time, start.time + interval
         while state.time < t_end:
-            h = min(dt, t_end - state.time)
-            if t_end - state.time - h < 1e-9 * h:
-                h = t_end - state.time
+            remaining = t_end - state.time
+            # no sliver at the end: the last two increments share what is left
+            h = remaining if remaining <= dt * (1 + 1e-9) else min(dt, 0.5 * remaining)
             attempt = self.increment(system, state, h, mass, forces)
             if attempt is None:
                 dt = control.after_failure(h)
