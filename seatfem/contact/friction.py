@@ -57,7 +57,7 @@ def return_mapping(normal_force: np.ndarray, xi: np.ndarray, stick_xi: np.ndarra
 
     >>> r = return_mapping(np.array([10.0]), np.array([0.6]), np.array([0.5]), np.array([1.0]),
     ...                    np.array([1000.0]), 0.5)
-    >>> float(r.tangential_force[0]), bool(r.slipping[0]), float(r.slip_increment[0])
+    >>> float(r.tangential_force[0]), bool(r.slipping[0]), round(float(r.slip_increment[0]), 12)
     (-5.0, True, 0.095)
     """
     trial = -k_tangent * (xi - stick_xi) * length
