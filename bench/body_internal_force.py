@@ -19,7 +19,6 @@ import numpy as np
 from seatfem.elements import Quad4R
 from seatfem.mesh import rectangle
 from seatfem.model.body import Body
-from seatfem.model.kinematics import in_plane_deformation_gradient, plane_strain
 from seatfem.verification.elements import saf6060_elastic
 
 
@@ -51,7 +50,7 @@ def main() -> None:
         with_bv = Body(mesh, "block", Quad4R(), saf6060_elastic())
         without = Body(mesh, "block", Quad4R(), saf6060_elastic(), bulk_viscosity=None)
         state = with_bv.initial_state()
-        F = plane_strain(in_plane_deformation_gradient(with_bv.gradients, u[with_bv.cells]))
+        F = with_bv.deformation_gradient(u)
         t_on = median_time(lambda: with_bv.internal_force(u, v, 1e-5, state), args.repeats)
         t_off = median_time(lambda: without.internal_force(u, v, 1e-5, state), args.repeats)
         t_mat = median_time(lambda: with_bv.material.first_piola_kirchhoff(F), args.repeats)

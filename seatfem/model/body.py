@@ -271,6 +271,10 @@ class Body:
         """``min`` of :meth:`element_time_steps`, in s."""
         return float(self.element_time_steps(u, state).min())
 
+    def deformation_gradient(self, u: np.ndarray) -> np.ndarray:
+        """``F (n_el, n_qp, 3, 3)`` at the quadrature points (``F_zz = 1``)."""
+        return self._kinematics(u)[1]
+
     def cauchy_stress(self, u: np.ndarray, state: BodyState) -> np.ndarray:
         """Cauchy stress ``(n_el, n_qp, 3, 3)`` in Pa at the quadrature points."""
         _, F, _, _ = self._kinematics(u)

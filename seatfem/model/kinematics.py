@@ -1,13 +1,13 @@
-"""Total-Lagrangian kinematics of a cell block: reference gradients and the deformation gradient.
+"""Total-Lagrangian reference geometry of a cell block: Jacobians, reference gradients, volumes.
 
 With reference coordinates ``X`` and the isoparametric map, at every quadrature point
 
     J = ∂X/∂ξ = Σ_a X_a ⊗ ∂N_a/∂ξ          (2 × 2)
     ∇₀N_a = J⁻ᵀ ∂N_a/∂ξ                     (reference gradients, stored once)
     dV = w_q det J · thickness              (reference volume of the point)
-    F = I + Σ_a u_a ⊗ ∇₀N_a                 (in-plane block; F_zz = 1)
 
-Everything is computed for all elements at once; shapes are written on every function.
+F itself, on the hot path, is made by :mod:`.element_kernels`. Everything is computed for all
+elements at once; shapes are written on every function.
 """
 
 from __future__ import annotations
@@ -76,15 +76,6 @@ def reference_geometry(coordinates: np.ndarray, shape_gradients: np.ndarray,
     return ReferenceGeometry(gradients=gradients, volumes=det * weights * thickness)
 
 
-def in_plane_deformation_gradient(gradients: np.ndarray, u_cells: np.ndarray) -> np.ndarray:
-    """``F = I + Σ_a u_a ⊗ ∇₀N_a``: ``(n_el, n_qp, n_en, 2)``, ``(n_el, n_en, 2)`` →
-    ``(n_el, n_qp, 2, 2)`` (a batched ``uᵀ G`` product)."""
-    F = np.swapaxes(u_cells, 1, 2)[:, None] @ gradients
-    F[..., 0, 0] += 1.0
-    F[..., 1, 1] += 1.0
-    return F
-
-
 def gradient_operator(gradients: np.ndarray) -> np.ndarray:
     """``B`` with ``vec(∇₀u) = B u_e``: ``(n_el, n_qp, n_en, 2)`` → ``(n_el, n_qp, 4, 2 n_en)``.
 
@@ -97,14 +88,6 @@ def gradient_operator(gradients: np.ndarray) -> np.ndarray:
     B[..., 0, 0::2], B[..., 1, 0::2] = gradients[..., 0], gradients[..., 1]
     B[..., 2, 1::2], B[..., 3, 1::2] = gradients[..., 0], gradients[..., 1]
     return B
-
-
-def plane_strain(F2: np.ndarray) -> np.ndarray:
-    """Embed an in-plane block ``(..., 2, 2)`` into a 3 × 3 tensor with ``F_zz = 1``."""
-    F = np.zeros(F2.shape[:-2] + (3, 3))
-    F[..., :2, :2] = F2
-    F[..., 2, 2] = 1.0
-    return F
 
 
 def check_orientation(J: np.ndarray, first_element: int, part: str, what: str = "det F") -> None:

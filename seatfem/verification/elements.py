@@ -28,7 +28,6 @@ from seatfem.materials.neohookean import NeoHookean
 from seatfem.mesh import rectangle
 from seatfem.model import Dirichlet, Model, Ramp
 from seatfem.model.body import Body
-from seatfem.model.kinematics import in_plane_deformation_gradient, plane_strain
 from seatfem.verification.record import Record
 
 CELL_TYPES = {Tri3: "tri3", Tri6: "tri6", Quad4: "quad4", Quad4R: "quad4", Quad9: "quad9"}
@@ -92,9 +91,10 @@ def _patch_test(element_class) -> Record:
     u_exact = mesh.points @ (F0 - np.eye(2)).T
     dofs = (2 * boundary[:, None] + np.arange(2)).ravel()
     u, _ = solve_body(body, dofs, u_exact[boundary].ravel())
-    P_exact, _ = material.first_piola_kirchhoff(plane_strain(F0))
-    P_fe, _ = material.first_piola_kirchhoff(plane_strain(
-        in_plane_deformation_gradient(body.gradients, u[body.cells])))
+    F = np.eye(3)
+    F[:2, :2] = F0
+    P_exact, _ = material.first_piola_kirchhoff(F)
+    P_fe, _ = material.first_piola_kirchhoff(body.deformation_gradient(u))
     error = float(np.abs(P_fe - P_exact).max() / np.abs(P_exact).max())
     return Record(f"patch_test_{element_class.__name__.lower()}", error, 0.0, 1e-10, error=error,
                   note="max |P − P(F0)| / max |P(F0)| over all quadrature points, distorted 4×4 "
