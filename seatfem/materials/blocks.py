@@ -51,13 +51,34 @@ def _store(out, result, block):
         out[block] = result
 
 
+def fill(out, results):
+    """Copy a kernel's ``results`` into the preallocated ``out`` (same structure); return ``out``.
+
+    For kernels that cannot write their outputs in place."""
+    for o, r in zip(out, results):
+        if r is not None:
+            _store(o, r, slice(None))
+    return out
+
+
+def _view(output, block):
+    if output is None:
+        return None
+    if dataclasses.is_dataclass(output):
+        return _map_state(output, lambda x: x[block])
+    return output[block]
+
+
 def blockwise(kernel, F: np.ndarray, state, *args):
-    """Run ``kernel(F_block, state_block, *args) -> tuple of outputs`` over blocks of points.
+    """Run ``kernel(F_block, state_block, *args, out=None) -> tuple of outputs`` over blocks of points.
+
+    The first block allocates the full outputs; later blocks receive views of them as ``out``
+    and write their results there (a kernel that cannot, copies with :func:`fill`).
 
     Parameters
     ----------
     kernel : callable returning a tuple; each item is an array with the block's points leading,
-        a state dataclass of such arrays, or None
+        a state dataclass of such arrays (or tuples of arrays), or None
     F : (..., 3, 3) deformation gradients
     state : state dataclass with leading shape ``F.shape[:-2]``, or None
 
@@ -74,8 +95,9 @@ def blockwise(kernel, F: np.ndarray, state, *args):
     outputs = None
     for start in range(0, n, BLOCK):
         block = slice(start, min(start + BLOCK, n))
+        views = None if outputs is None else [_view(o, block) for o in outputs]
         try:
-            results = kernel(flat_F[block], _map_state(flat_state, lambda x: x[block]), *args)
+            results = kernel(flat_F[block], _map_state(flat_state, lambda x: x[block]), *args, out=views)
         except NumericalFailure as error:
             if not hasattr(error, "point"):
                 raise
@@ -85,8 +107,8 @@ def blockwise(kernel, F: np.ndarray, state, *args):
             outputs = [None if r is None else
                        (_map_state(r, lambda x: np.empty((n,) + x.shape[1:])) if dataclasses.is_dataclass(r)
                         else np.empty((n,) + r.shape[1:])) for r in results]
-        for out, r in zip(outputs, results):
-            if r is not None:
-                _store(out, r, block)
+            for out, r in zip(outputs, results):
+                if r is not None:
+                    _store(out, r, block)
     return tuple(_map_state(o, lambda x: x.reshape(shape + x.shape[1:])) if dataclasses.is_dataclass(o)
                  else (None if o is None else o.reshape(shape + o.shape[1:])) for o in outputs)

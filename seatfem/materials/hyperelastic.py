@@ -12,7 +12,7 @@ from abc import abstractmethod
 import numpy as np
 
 from seatfem.materials.base import Material
-from seatfem.materials.blocks import blockwise
+from seatfem.materials.blocks import blockwise, fill
 from seatfem.materials.kinematics import PAIRS, GeneralKinematics, PlaneStrainKinematics, is_plane_strain
 from seatfem.materials.principal import (PrincipalResponse, dilatational_modulus, general_stress,
                                          general_tangent, plane_strain_stress, plane_strain_tangent)
@@ -23,9 +23,15 @@ def kinematics(F: np.ndarray):
     return PlaneStrainKinematics(F) if is_plane_strain(F) else GeneralKinematics(F)
 
 
-def stress_from_response(kin, response: PrincipalResponse) -> np.ndarray:
-    """P (..., 3, 3) from a principal response, by the route that matches ``kin``."""
-    return plane_strain_stress(kin, response) if kin.plane else general_stress(kin, response)
+def stress_from_response(kin, response: PrincipalResponse, out: np.ndarray | None = None) -> np.ndarray:
+    """P (..., 3, 3) from a principal response, by the route that matches ``kin`` (into ``out``)."""
+    if kin.plane:
+        return plane_strain_stress(kin, response, out)
+    P = general_stress(kin, response)
+    if out is None:
+        return P
+    out[...] = P
+    return out
 
 
 def tangent_from_response(kin, response: PrincipalResponse) -> np.ndarray:
@@ -61,14 +67,15 @@ class Hyperelastic(Material):
         return self.principal_response(kin.lam, kin.log_lam, kin.J, kin.log_J, pairs=pairs,
                                        tangent=tangent)
 
-    def _stress_kernel(self, F, state, dt):
+    def _stress_kernel(self, F, state, dt, out=None):
         kin = kinematics(F)
-        return stress_from_response(kin, self.response(kin)), None
+        return stress_from_response(kin, self.response(kin), None if out is None else out[0]), None
 
-    def _tangent_kernel(self, F, state, dt):
+    def _tangent_kernel(self, F, state, dt, out=None):
         kin = kinematics(F)
         r = self.response(kin, tangent=True)
-        return stress_from_response(kin, r), tangent_from_response(kin, r), None
+        results = stress_from_response(kin, r), tangent_from_response(kin, r), None
+        return results if out is None else fill(out, results)
 
     def first_piola_kirchhoff(self, F, state=None, dt=0.0):
         return blockwise(self._stress_kernel, F, None, dt)
@@ -82,8 +89,9 @@ class Hyperelastic(Material):
         return self.principal_response(kin.lam, kin.log_lam, kin.J, kin.log_J, pairs=(),
                                        tangent=True if full else "diagonal")
 
-    def _modulus_kernel(self, F, state):
-        return (dilatational_modulus(self.wave_response(kinematics(F))),)
+    def _modulus_kernel(self, F, state, out=None):
+        results = (dilatational_modulus(self.wave_response(kinematics(F))),)
+        return results if out is None else fill(out, results)
 
     def dilatational_modulus(self, F, state=None):
         return blockwise(self._modulus_kernel, F, None)[0]

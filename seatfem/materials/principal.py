@@ -62,15 +62,21 @@ class PrincipalResponse:
         return PrincipalResponse(tau, theta, dtau)
 
 
-def plane_strain_stress(kin, r: PrincipalResponse) -> np.ndarray:
-    """First Piola–Kirchhoff stress for plane-strain kinematics ``kin``; shape (..., 3, 3)."""
+def plane_strain_stress(kin, r: PrincipalResponse, out: np.ndarray | None = None) -> np.ndarray:
+    """First Piola–Kirchhoff stress for plane-strain kinematics ``kin``; shape (..., 3, 3).
+
+    ``out``, if given, is a (..., 3, 3) array to write P into."""
     lam1, lam2, _ = kin.lam
     tau1, tau2, tau3 = r.tau
     P1, P2 = tau1 / lam1, tau2 / lam2
     lam12 = kin.J
     DP = (r.theta[0] * (lam1 + lam2) * lam2 - tau2) / lam12
     alpha = 0.5 * (P1 + P2) / kin.Q - DP
-    P = np.zeros(np.shape(lam1) + (3, 3))
+    if out is None:
+        P = np.zeros(np.shape(lam1) + (3, 3))
+    else:
+        P = out
+        P.fill(0.0)
     aE, aH = alpha * kin.E, alpha * kin.H
     P[..., 0, 0] = DP * kin.a + aE
     P[..., 0, 1] = DP * kin.b - aH

@@ -28,7 +28,7 @@ import numpy as np
 
 from seatfem.errors import InputError, check_range
 from seatfem.materials.base import Material
-from seatfem.materials.blocks import blockwise
+from seatfem.materials.blocks import blockwise, fill
 from seatfem.materials.hyperelastic import Hyperelastic, kinematics, stress_from_response, tangent_from_response
 from seatfem.materials.principal import PrincipalResponse, dilatational_modulus
 
@@ -69,7 +69,14 @@ class ViscoelasticState:
     arms: tuple
 
 
-def _plane_pull_back(kin, r: PrincipalResponse, split: bool):
+def _zeros(shape, out):
+    if out is None:
+        return np.zeros(shape)
+    out.fill(0.0)
+    return out
+
+
+def _plane_pull_back(kin, r: PrincipalResponse, split: bool, out=(None, None)):
     """Closed-form ``S₀ = F⁻¹ P₀`` (and ``S₀^vol``) for plane strain, in Voigt order, (n, 6).
 
     With ``P₀ = D_P F + α [[E, −H], [H, E]]`` (see :mod:`~seatfem.materials.principal`):
@@ -81,7 +88,7 @@ def _plane_pull_back(kin, r: PrincipalResponse, split: bool):
     DP = (r.theta[0] * (lam1 + lam2) * lam2 - tau2) / J
     w = (0.5 * (tau1 / lam1 + tau2 / lam2) / kin.Q - DP) / J
     cross = a * b + c * d
-    S0 = np.zeros(np.shape(J) + (6,))
+    S0 = _zeros(np.shape(J) + (6,), out[0])
     S0[..., 0] = DP + w * (d * E - b * H)
     S0[..., 1] = DP + w * (a * E + c * H)
     S0[..., 2] = tau3
@@ -90,7 +97,7 @@ def _plane_pull_back(kin, r: PrincipalResponse, split: bool):
         return S0, None
     mean = (tau1 + tau2 + tau3) * (1.0 / 3.0)
     m = mean / (J * J)
-    S_vol = np.zeros(S0.shape)
+    S_vol = _zeros(S0.shape, out[1])
     S_vol[..., 0] = m * (d * d + b * b)
     S_vol[..., 1] = m * (a * a + c * c)
     S_vol[..., 2] = mean
@@ -108,13 +115,17 @@ def _general_pull_back(kin, P: np.ndarray, r: PrincipalResponse, split: bool):
     return S0, to_voigt(mean[..., None, None] * (Finv @ np.swapaxes(Finv, -1, -2)))
 
 
-def _push_forward(kin, S: np.ndarray) -> np.ndarray:
-    """``P = F S`` for S in Voigt order (..., 6); closed form for plane strain. Returns (..., 3, 3)."""
+def _push_forward(kin, S: np.ndarray, out=None) -> np.ndarray:
+    """``P = F S`` for S in Voigt order (..., 6); closed form for plane strain. Returns (..., 3, 3)
+    (written into ``out`` if given)."""
     if not kin.plane:
-        return kin.F @ from_voigt(S)
+        P = kin.F @ from_voigt(S)
+        if out is not None:
+            out[...] = P
+        return P if out is None else out
     a, b, c, d = kin.a, kin.b, kin.c, kin.d
     xx, yy, zz, xy = S[..., 0], S[..., 1], S[..., 2], S[..., 5]
-    P = np.zeros(np.shape(kin.J) + (3, 3))
+    P = _zeros(np.shape(kin.J) + (3, 3), out)
     P[..., 0, 0] = a * xx + b * xy
     P[..., 0, 1] = a * xy + b * yy
     P[..., 1, 0] = c * xx + d * xy
@@ -203,9 +214,10 @@ class Viscoelastic(Material):
         x = dt / self.tau
         return [float(v) for v in np.exp(-x)], [float(v) for v in -np.expm1(-x) / x]
 
-    def _arms(self, S0, S_vol, state, dt, with_history=False):
-        """New arm stresses and the total S (Voigt); with ``with_history`` also the part
-        ``S_H = Σ_i (a_i Q_i − γ_i drive_i^old)`` that the current F does not change."""
+    def _arms(self, S0, S_vol, state, dt, with_history=False, out=None):
+        """New arm stresses (into the arrays of ``out`` if given) and the total S (Voigt); with
+        ``with_history`` also the part ``S_H = Σ_i (a_i Q_i − γ_i drive_i^old)`` that the current F
+        does not change."""
         a, gamma = self._arm_factors(dt)
         arms = []
         change = S0 - state.instantaneous
@@ -216,7 +228,7 @@ class Viscoelastic(Material):
         history = np.zeros(S0.shape) if with_history else None
         for i, (g, k) in enumerate(zip(self._g, self._k)):
             old = state.arms[i]
-            new = a[i] * old
+            new = np.multiply(old, a[i], out=None if out is None else out[i])
             if with_history:
                 history += new
                 history -= (gamma[i] * g) * state.instantaneous
@@ -229,17 +241,24 @@ class Viscoelastic(Material):
             arms.append(new)
         return tuple(arms), S, history, gamma
 
-    def _kernel(self, F, state, dt, tangent):
+    def _kernel(self, F, state, dt, tangent, out=None):
         kin = kinematics(F)
         if state is None:
             state = self.initial_state(np.shape(kin.J))
         r0 = self.base.response(kin, tangent=tangent).scaled(*self.instantaneous_factors)
+        out_P, out_state = (None, None) if out is None else (out[0], out[-1])
         if kin.plane:
-            S0, S_vol = _plane_pull_back(kin, r0, not self._merged)
+            S0, S_vol = _plane_pull_back(kin, r0, not self._merged, (None, None) if out is None else
+                                         (out_state.instantaneous, out_state.volumetric))
         else:
             S0, S_vol = _general_pull_back(kin, stress_from_response(kin, r0), r0, not self._merged)
-        arms, S, history, gamma = self._arms(S0, S_vol, state, dt, with_history=tangent)
-        P = _push_forward(kin, S)
+            if out is not None:
+                out_state.instantaneous[...] = S0
+                if S_vol is not None:
+                    out_state.volumetric[...] = S_vol
+        arms, S, history, gamma = self._arms(S0, S_vol, state, dt, with_history=tangent,
+                                             out=None if out is None else out_state.arms)
+        P = _push_forward(kin, S, out_P)
         new_state = ViscoelasticState(S0, S_vol, arms)
         if not tangent:
             return P, new_state
@@ -249,6 +268,8 @@ class Viscoelastic(Material):
         history = from_voigt(history)
         for i in range(3):
             A[..., i, :, i, :] += history
+        if out is not None:
+            out[1][...] = A
         return P, A, new_state
 
     def first_piola_kirchhoff(self, F, state=None, dt=0.0):
@@ -257,10 +278,11 @@ class Viscoelastic(Material):
     def stress_and_tangent(self, F, state=None, dt=0.0):
         return blockwise(self._kernel, F, state, dt, True)
 
-    def _modulus_kernel(self, F, state):
+    def _modulus_kernel(self, F, state, out=None):
         factors = self.instantaneous_factors        # unequal factors need every ∂τ_a/∂e_b
         response = self.base.wave_response(kinematics(F), full=factors[0] != factors[1]).scaled(*factors)
-        return (dilatational_modulus(response),)
+        results = (dilatational_modulus(response),)
+        return results if out is None else fill(out, results)
 
     def dilatational_modulus(self, F, state=None):
         return blockwise(self._modulus_kernel, F, None)[0]
