@@ -120,18 +120,21 @@ class CentralDifference:
         check_range("progress_every", self.progress_every, 1)
 
     # -- the stable step --------------------------------------------------------------------
-    def _mass_and_step(self, system, q, state, first: bool) -> tuple[np.ndarray | None, float, float]:
-        """(scaled mass or None, stable step before the safety factor, added mass)."""
-        stable = float(system.stable_time_step(q, state))
+    def _mass_and_step(self, system, q, state, factors: np.ndarray | None):
+        """``(scaled mass or None when unchanged, stable step before the safety factor, added
+        mass, scaling factors)``; ``factors`` None at the start of a run."""
         scaling = self.mass_scaling
-        if scaling is None or (not first and not scaling.variable):
-            return None, stable, 0.0
-        if first:
+        if scaling is None:
+            return None, float(system.stable_time_step(q, state)), 0.0, None
+        if factors is None:
             steps = scaling.check_target(system, q, state)
         else:
             steps = np.asarray(system.element_time_steps(q, state), dtype=float)
-        mass, added, scaled_step = scaling.apply(system, steps)
-        return mass, scaled_step, added
+        mass, added = None, 0.0
+        if factors is None or scaling.variable:
+            factors = scaling.factors(steps)
+            mass, added = system.scaled_mass(factors)
+        return mass, scaling.scaled_step(steps, factors), added, factors
 
     def _step_size(self, stable: float, first: bool) -> float:
         if self.time_step is None:
@@ -159,7 +162,7 @@ class CentralDifference:
         q, v, a = start.q.copy(), start.qdot.copy(), start.qddot.copy()
         state, n = start.system_state, start.increment
         base_mass = np.asarray(system.mass(), dtype=float)
-        scaled, stable, added = self._mass_and_step(system, q, state, first=True)
+        scaled, stable, added, factors = self._mass_and_step(system, q, state, None)
         mass = base_mass if scaled is None else scaled
         bc = system.prescribed(t)
         inv_m = free_inverse_mass(mass, bc.dofs)
@@ -234,7 +237,8 @@ class CentralDifference:
                 now = snapshot()
                 peak = now.energy.peak
                 self._check_energy(system, now, a)
-                scaled, stable, added_now = self._mass_and_step(system, q, state, first=False)
+                scaled, stable, added_now, factors = self._mass_and_step(system, q, state,
+                                                                         factors)
                 if scaled is not None:
                     kinetic_old = kinetic
                     mass, added = scaled, added_now

@@ -78,10 +78,7 @@ class MassScaling:
                              f"must be > the stable step {smallest:.6g} s (no mass to add)")
         return steps
 
-    def apply(self, system: MassScalableSystem, element_steps: np.ndarray
-              ) -> tuple[np.ndarray, float, float]:
-        """Scaled lumped mass ``(n_dof,)``, added mass (kg), and the stable step of the scaled
-        elements ``min_e Δt_e √f_e`` (s)."""
-        f = self.factors(element_steps)
-        mass, added = system.scaled_mass(f)
-        return np.asarray(mass, dtype=float), float(added), float(np.min(element_steps * np.sqrt(f)))
+    @staticmethod
+    def scaled_step(element_steps: np.ndarray, factors: np.ndarray) -> float:
+        """Stable step of the scaled elements, ``min_e Δt_e √f_e`` in s (arrays ``(n_el,)``)."""
+        return float(np.min(np.asarray(element_steps) * np.sqrt(factors)))

@@ -222,6 +222,28 @@ class Model:
                                    float(np.mean(self.nodal_mass[master])))
         return dt
 
+    # -- mass scaling (the optional protocol of seatfem.integrators.mass_scaling) -------
+    def element_time_steps(self, q: np.ndarray, state) -> np.ndarray:
+        """Stable step of every element of every body, in body order, ``(n_el,)`` s."""
+        u = self.dofs.nodal(q)
+        return np.concatenate([body.element_time_steps(u, s)
+                               for body, s in zip(self.bodies, state.bodies)])
+
+    def scaled_mass(self, factors: np.ndarray) -> tuple[np.ndarray, float]:
+        """Lumped mass ``(n_dof,)`` with element ``e``'s mass times ``factors[e]`` (body order,
+        ``(n_el,)``), and the mass added to the free nodes in kg. Rigid bodies keep their mass;
+        gravity keeps acting on the physical mass."""
+        nodal, start = np.zeros_like(self.nodal_mass), 0
+        for body in self.bodies:
+            f = np.asarray(factors[start:start + body.n_elements], dtype=float)
+            start += body.n_elements
+            nodal += np.bincount(body.cells.ravel(), weights=(body.element_mass * f[:, None]).ravel(),
+                                 minlength=nodal.size)
+        free = self.dofs.free_nodes
+        mass = self._mass.copy()
+        mass[: self.dofs.n_node_dofs] = np.repeat(nodal[free], 2)
+        return mass, float(nodal[free].sum() - self.nodal_mass[free].sum())
+
     # -- reporting ----------------------------------------------------------------------
     def describe_dof(self, dof: int) -> str:
         """Human-readable name of generalised dof ``dof`` (for error messages)."""
