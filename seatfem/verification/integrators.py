@@ -119,6 +119,32 @@ def newmark_period() -> Record:
                   note="measured T_bar/T at Omega = 0.5 vs Omega/(2 atan(Omega/2))")
 
 
+def period_elongation_sweep() -> Record:
+    """Measured ``T̄/T`` against theory over ``Δt/T ∈ {0.01, 0.05, 0.1, 0.2}``: average
+    acceleration ``Ω/(2 arctan(Ω/2))``, HHT α = −0.1 from its amplification matrix, central
+    difference ``Ω/(2 arcsin(Ω/2))``; the worst relative error is reported."""
+    alpha = -0.1
+    beta, gamma = 0.25 * (1 - alpha) ** 2, 0.5 - alpha
+    worst = 0.0
+    for ratio in (0.01, 0.05, 0.1, 0.2):
+        omega_dt = 2.0 * math.pi * ratio
+        cases = [(Newmark(step_control=fixed_step(omega_dt)), 2,
+                  theory.trapezoidal_period_ratio(omega_dt)),
+                 (HHT(alpha=alpha, step_control=fixed_step(omega_dt)), 3,
+                  omega_dt / theory.principal_roots(
+                      theory.hht_amplification(omega_dt, beta, gamma, alpha))[1]),
+                 (CentralDifference(time_step=omega_dt), 2,
+                  theory.central_difference_period_ratio(omega_dt))]
+        for integrator, order, expected in cases:
+            _, u, _ = history(oscillator(), integrator, 25 * omega_dt, q0=[0.0, 1.0])
+            roots = theory.fitted_roots(u[5:], order=order)
+            phase = float(np.abs(np.angle(roots[np.abs(roots.imag) > 1e-12])).max())
+            worst = max(worst, abs((omega_dt / phase) / expected - 1.0))
+    return Record("period_elongation_sweep", worst, 0.0, 1e-6, error=worst,
+                  note="worst |measured/theory - 1| of T_bar/T, dt/T = 0.01..0.2, Newmark, "
+                       "HHT(-0.1), central difference")
+
+
 def newmark_gamma_below_half_grows() -> Record:
     """β = 0.3, γ = 0.4 at Ω = 1: measured growth per step equals the amplification root."""
     beta, gamma, omega_dt = 0.3, 0.4, 1.0
@@ -231,6 +257,6 @@ def transmissibility() -> Record:
 
 PROBLEMS = [central_difference_stable_below_limit, central_difference_diverges_above_limit,
             central_difference_period, central_difference_energy, newmark_unconditionally_stable,
-            newmark_period, newmark_gamma_below_half_grows, hht_damps_high_modes,
+            newmark_period, period_elongation_sweep, newmark_gamma_below_half_grows, hht_damps_high_modes,
             hht_keeps_low_modes, oscillator_keeps_period_and_energy, oscillator_keeps_energy,
             transmissibility]
