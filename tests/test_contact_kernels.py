@@ -171,3 +171,28 @@ def test_contact_present_at_the_start_sticks_where_it_was():
     assert np.all(trial.status == STICK)
     np.testing.assert_allclose(-f[contact.slave_nodes, 0], contact.k_tangent * 1e-4)
     assert problems.fd_tangent_error(contact, x, state) < 1e-6
+
+
+def test_convex_corner_keeps_the_force_size_and_turns_by_at_most_the_corner_angle():
+    """1 mm inside a convex corner (a roof of two 10° slopes), walked across the ridge: the
+    nearest segment switches at the bisector, the force keeps its size and its direction turns
+    by the corner angle there (node-to-segment contact has no smoothing of the normal)."""
+    s10, c10 = np.sin(np.radians(10.0)), np.cos(np.radians(10.0))
+    # body below the roof: walking right to left keeps it on the left
+    points = np.array([[c10, -s10], [0.0, 0.0], [-c10, -s10], [0.0, -0.001]])
+    contact = PenaltyContact([3], [[0, 1], [1, 2]], points, 1.0, 1e6, 0.0, tributary=1.0,
+                             warn_penetration=False)
+    forces = []
+    edge = 0.001 * s10          # where the two 1 mm offset lines meet, on the bisector x = 0
+    walk = np.concatenate([np.linspace(-0.05, -edge, 100), np.linspace(edge, 0.05, 100)])
+    for u in walk:
+        x = points.copy()
+        # 1 mm below the slope under u, measured along its normal
+        normal = np.array([np.sign(u) * s10, c10])
+        x[3] = np.array([u, -abs(u) * s10 / c10]) - 0.001 * normal
+        f, _ = contact.force(x, 0.0, contact.initial_state())
+        forces.append(f[3])
+    forces = np.array(forces)
+    np.testing.assert_allclose(np.linalg.norm(forces, axis=1), 1e3, rtol=1e-9)
+    angles = np.degrees(np.arctan2(forces[:, 0], forces[:, 1]))
+    assert np.max(np.abs(np.diff(angles))) <= 20.0 + 1e-9

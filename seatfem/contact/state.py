@@ -63,7 +63,8 @@ class ContactReport:
     """What a contact transmits, per slave node ``(k,)`` and in total.
 
     pressure, shear : Pa, normal force (+ in compression) and tangential force per tributary
-        area ``ℓ·thickness``.
+        area ``ℓ·thickness``; the tangential force is signed, on the slave node along the unit
+        tangent ``t̂`` of its master segment (a→b).
     status : int8 ``ContactStatus`` values; gap, slip : m; normal_force, tangential_force : N.
     total_normal_force, total_tangential_force : N, sums over the slave nodes.
     resultant : (2,) N, vector sum of the contact forces on the slave nodes.
