@@ -1,8 +1,10 @@
 """Material throughput: µs per quadrature point for the stress and for stress + tangent.
 
 Measures every preset of the seat study (and the bare hyperelastic bases) on plane-strain F,
-the explicit solver's hot path, and on general 3D F. Each figure is the median of several
-repeats timed with ``time.perf_counter``; the last line is one JSON object with all figures.
+the explicit solver's hot path, and on general 3D F: the stress, the stress + tangent, and the
+dilatational (wave) modulus that the explicit step and the bulk viscosity call every increment.
+Each figure is the median of several repeats, wall time (``time.perf_counter``) and CPU time
+(``time.process_time``); the last line is one JSON object with all figures and the load average.
 
 Run: ``python bench/material_throughput.py [--points 50000] [--repeats 7] [--tuned-malloc]``
 
@@ -16,6 +18,7 @@ from __future__ import annotations
 import argparse
 import ctypes
 import json
+import os
 import time
 
 import numpy as np
@@ -36,14 +39,17 @@ def deformation_gradients(n_points: int, plane: bool, seed: int = 0) -> np.ndarr
 
 
 def timings(call, repeats: int) -> tuple[float, float]:
-    """``(median, min)`` wall time of ``call()`` in s over ``repeats`` runs (after a warm-up run)."""
+    """``(median wall time, median CPU time)`` of ``call()`` in s over ``repeats`` runs (after a
+    warm-up run). CPU time (``time.process_time``) is less disturbed by other processes on a
+    shared machine; both are reported."""
     call()
-    times = []
+    wall, cpu = [], []
     for _ in range(repeats):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         call()
-        times.append(time.perf_counter() - start)
-    return float(np.median(times)), float(np.min(times))
+        wall.append(time.perf_counter() - start)
+        cpu.append(time.process_time() - start_cpu)
+    return float(np.median(wall)), float(np.median(cpu))
 
 
 def tune_malloc() -> None:
@@ -75,18 +81,20 @@ def main() -> dict:
                      "wave_modulus": lambda: material.dilatational_modulus(F, state)}
             line = f"{name:18s} {kind:5s}"
             for what, call in calls.items():
-                median, best = timings(call, args.repeats if what != "tangent" else max(3, args.repeats // 2))
-                figures[f"{name}_{kind}_{what}_us_per_point"] = round(median / n * 1e6, 4)
-                figures[f"{name}_{kind}_{what}_min_us_per_point"] = round(best / n * 1e6, 4)
-                line += f"  {what} {median / n * 1e6:6.3f} (min {best / n * 1e6:6.3f})"
+                wall, cpu = timings(call, args.repeats if what != "tangent" else max(3, args.repeats // 2))
+                figures[f"{name}_{kind}_{what}_us_per_point"] = round(wall / n * 1e6, 4)
+                figures[f"{name}_{kind}_{what}_cpu_us_per_point"] = round(cpu / n * 1e6, 4)
+                line += f"  {what} {wall / n * 1e6:6.3f} (cpu {cpu / n * 1e6:6.3f})"
             print(line + "  µs/pt")
     # the acceptance figure: 1e5 plane-strain points of hyperfoam stress + tangent
     F = deformation_gradients(100_000, True)
     foam = saf6060_foam()
-    t, best = timings(lambda: foam.stress_and_tangent(F), args.repeats)
+    t, cpu = timings(lambda: foam.stress_and_tangent(F), args.repeats)
     figures["hyperfoam_1e5_points_stress_tangent_s"] = round(t, 4)
-    figures["hyperfoam_1e5_points_stress_tangent_min_s"] = round(best, 4)
-    print(f"1e5 points hyperfoam stress + tangent: median {t:.4f} s, min {best:.4f} s (goal < 0.1 s)")
+    figures["hyperfoam_1e5_points_stress_tangent_cpu_s"] = round(cpu, 4)
+    figures["load_average_1min"] = round(os.getloadavg()[0], 2)
+    print(f"1e5 points hyperfoam stress + tangent: wall {t:.4f} s, cpu {cpu:.4f} s (goal < 0.1 s); "
+          f"load average {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     return figures
 
 

@@ -46,6 +46,8 @@ class PrincipalResponse:
     def scaled(self, deviatoric: float, volumetric: float) -> PrincipalResponse:
         """Response with the deviatoric part of τ scaled by ``deviatoric`` and the mean by
         ``volumetric``: ``τ'_a = f_d (τ_a − τ_m) + f_v τ_m``, ``τ_m = (τ_1 + τ_2 + τ_3)/3``."""
+        if deviatoric == volumetric == 1.0:
+            return self
         if deviatoric == volumetric:
             f = deviatoric
             dtau = None if self.dtau is None else tuple(tuple(None if x is None else f * x for x in row)
