@@ -169,3 +169,12 @@ def complex_modulus(material, frequency: float, amplitude: float = 1e-5, steps_p
     last = slice(n - steps_per_cycle, n)              # one full period, periodic samples
     s, c, stress = np.sin(omega * t[last]), np.cos(omega * t[last]), h.cauchy[last, 0, 1]
     return 2.0 * np.mean(stress * s) / amplitude, 2.0 * np.mean(stress * c) / amplitude
+
+
+def frequency_sweep(material, frequencies, amplitude: float = 1e-5, steps_per_cycle: int = 100):
+    """Storage and loss shear moduli over ``frequencies`` (Hz): two (n,) arrays in Pa.
+
+    Each frequency is a separate harmonic run of :func:`complex_modulus`.
+    """
+    moduli = np.array([complex_modulus(material, f, amplitude, steps_per_cycle) for f in np.atleast_1d(frequencies)])
+    return moduli[:, 0], moduli[:, 1]

@@ -62,8 +62,8 @@ def mode_stretches(material, mode: str, strain, on_failure: str = "raise") -> np
     free = {"uniaxial": (1, 2), "equibiaxial": (2,), "planar": (2,)}.get(mode, ())
     if not free:
         return lam
-    nu = base.poissons_ratio
-    e = -nu * np.log(stretch) * (2.0 if mode == "equibiaxial" else 1.0) / (1.0 if mode == "uniaxial" else 1.0 - nu)
+    nu = base.poissons_ratio                 # small-strain guess of the free log strain
+    e = -{"uniaxial": nu, "planar": nu / (1.0 - nu), "equibiaxial": 2.0 * nu / (1.0 - nu)}[mode] * np.log(stretch)
     scale = base.shear_modulus
     a = free[0]
 

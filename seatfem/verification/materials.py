@@ -260,11 +260,10 @@ def prony_complex_modulus():
     """Harmonic simple shear: ``G*(ω)/G₀ = 1 − Σ g_i/(1 + iωτ_i)`` at four frequencies."""
     m = Viscoelastic(NeoHookean(1e3, 1e4, 1.0), g=[0.3003, 0.1997], tau=[0.010014, 0.1002],
                      moduli="instantaneous")
-    error = 0.0
-    for f in (0.5, 1.6, 5.0, 16.0):
-        storage, loss = driver.complex_modulus(m, f, steps_per_cycle=100)
-        expected = m.complex_modulus_ratio(2 * np.pi * f)
-        error = max(error, float(abs((storage + 1j * loss) / m.shear_modulus - expected) / abs(expected)))
+    frequencies = np.array([0.5, 1.6, 5.0, 16.0])
+    storage, loss = driver.frequency_sweep(m, frequencies, steps_per_cycle=100)
+    expected = m.complex_modulus_ratio(2 * np.pi * frequencies)
+    error = float((np.abs((storage + 1j * loss) / m.shear_modulus - expected) / np.abs(expected)).max())
     return Record("prony_complex_modulus", error, 0.0, 5e-3, error=error,
                   note="max relative |G*/G0 − (1 − Σ g_i/(1 + iωτ_i))| at 0.5, 1.6, 5, 16 Hz, γ0 = 1e-5")
 
