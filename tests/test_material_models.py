@@ -56,7 +56,8 @@ def test_calls_are_pure_and_state_keeps_leading_shape():
     state = m.initial_state((5, 2))
     before = [a.copy() for a in state.arms]
     P, new = m.first_piola_kirchhoff(F, state, 1e-3)
-    assert P.shape == (5, 2, 3, 3) and len(new.arms) == 2 and new.arms[0].shape == (5, 2, 6) and new.instantaneous.shape == (5, 2, 6)
+    assert P.shape == (5, 2, 3, 3) and new.instantaneous.shape == (5, 2, 6)
+    assert len(new.arms) == 2 and new.arms[0].shape == (5, 2, 6)
     assert all(np.array_equal(a, b) for a, b in zip(state.arms, before))
 
 

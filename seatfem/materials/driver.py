@@ -176,5 +176,6 @@ def frequency_sweep(material, frequencies, amplitude: float = 1e-5, steps_per_cy
 
     Each frequency is a separate harmonic run of :func:`complex_modulus`.
     """
-    moduli = np.array([complex_modulus(material, f, amplitude, steps_per_cycle) for f in np.atleast_1d(frequencies)])
+    moduli = np.array([complex_modulus(material, f, amplitude, steps_per_cycle)
+                       for f in np.atleast_1d(frequencies)])
     return moduli[:, 0], moduli[:, 1]

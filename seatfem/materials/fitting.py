@@ -126,6 +126,7 @@ def fit_polynomial(uniaxial, order: int = 2, planar=None, volumetric=None, D1: f
         constants = dict(zip(names, p[: len(names)] * scale))
         return Polynomial(**constants, D1=np.exp(p[-1]) if fit_d else D1, density=density)
 
-    p0 = np.concatenate([[1.0, 0.1], np.zeros(len(names) - 2), [np.log(D1 if D1 > 0 else 1.0 / scale)] if fit_d else []])
+    log_d1 = [np.log(D1 if D1 > 0 else 1.0 / scale)] if fit_d else []
+    p0 = np.concatenate([[1.0, 0.1], np.zeros(len(names) - 2), log_d1])
     result = least_squares(_residuals(make, uniaxial, planar, volumetric), p0, x_scale="jac")
     return _finish(make, result)
