@@ -1,7 +1,7 @@
 """Cost of PenaltyContact.force (the explicit hot path) per slave node, and of the search.
 
-A cushion-like slave row (k nodes) pressed into a wavy master chain (k/2 segments) and slid a
-little every call, as in an explicit run: the reused search rebuilds only now and then. Prints
+A cushion-like slave row (k nodes) pressed half a segment deep into a wavy master chain (k/2
+segments), every node in contact, and slid a little every call, as in an explicit run: the reused search rebuilds only now and then. Prints
 µs per slave node per call for several sizes, the same with a search forced every call, and the
 tangent's cost; the last line is one JSON object with the figures.
 """
@@ -18,15 +18,16 @@ from seatfem.contact import PenaltyContact
 
 def scene(k: int):
     m = max(k // 2, 2)
-    xm = np.linspace(1.0, -1.0, m + 1)
-    master = np.column_stack([xm, 0.002 * np.sin(20.0 * xm)])     # body above? no: below y≈0
+    h = 2.0 / m                                                    # master segment length
+    xm = np.linspace(1.0, -1.0, m + 1)                             # right to left: body below
+    master = np.column_stack([xm, 0.2 * h * np.sin(20.0 * xm)])
     slave = np.column_stack([np.linspace(-0.9, 0.9, k), np.full(k, 0.0)])
     points = np.vstack([master, slave])
     edges = np.column_stack([np.arange(m), np.arange(1, m + 1)])
     contact = PenaltyContact(np.arange(m + 1, m + 1 + k), edges, points, 1.0, 1.0e7, 0.5,
                              warn_penetration=False)
     x = points.copy()
-    x[contact.slave_nodes, 1] -= 0.003                             # all slaves in contact
+    x[contact.slave_nodes, 1] -= 0.5 * h                           # all in contact, < h deep
     return contact, x
 
 
@@ -56,7 +57,7 @@ def main():
         calls = max(20, 20000 // k)
         reuse = time_calls(contact, x, calls, fresh_search=False)
         fresh = time_calls(contact, x, calls, fresh_search=True)
-        tangent = time_calls(contact, x, max(5, calls // 5), fresh_search=False, tangent=True)
+        tangent = time_calls(contact, x, calls, fresh_search=False, tangent=True)
         figures[f"force_us_per_node_k{k}"] = 1e6 * reuse / k
         figures[f"force_fresh_search_us_per_node_k{k}"] = 1e6 * fresh / k
         figures[f"tangent_us_per_node_k{k}"] = 1e6 * tangent / k
