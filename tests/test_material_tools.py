@@ -67,3 +67,12 @@ def test_fit_hyperfoam_with_volumetric_data_recovers_beta():
     result = fit_hyperfoam((strain, nominal_stress(true, "uniaxial", strain)), order=1, volumetric=(J, pressure))
     assert result.material.beta[0] == pytest.approx(0.1, rel=1e-6)
     assert result.material.alpha[0] == pytest.approx(8.0, rel=1e-6)
+
+
+def test_fit_polynomial_with_volumetric_data_recovers_D1():
+    true = Polynomial(C10=80e3, C01=-20e3, D1=1e-5, density=1000.0)
+    strain, J = np.linspace(-0.3, 0.3, 15), np.linspace(0.9, 1.1, 7)
+    pressure = -true.principal_kirchhoff(np.cbrt(J)[:, None] * np.ones(3))[:, 0] / J
+    result = fit_polynomial((strain, nominal_stress(true, "uniaxial", strain)), order=1, volumetric=(J, pressure))
+    assert result.material.D1 == pytest.approx(1e-5, rel=1e-6)
+    assert [result.material.C10, result.material.C01] == pytest.approx([80e3, -20e3], rel=1e-6)
