@@ -42,7 +42,10 @@ class ImplicitIntegrator:
     step_control : StepControl
         Increment size, grown and cut from the Newton iteration count.
     force_tol : float
-        Newton's relative force tolerance (relative to the size of the forces in the increment).
+        Newton's relative force tolerance, relative to the largest of the forces in the
+        increment (``‖f_ext‖`` old and new, ``‖f_int‖``, ``‖M a‖``). 1e-6 by default: stresses
+        computed from ``F`` carry an absolute error of about ``ε_machine · modulus``, which
+        at small strains is a relative floor well above 1e-8.
     max_iterations : int
         Newton corrections per increment before it is cut back.
     solver : LinearSolver or None
@@ -52,7 +55,7 @@ class ImplicitIntegrator:
     """
 
     step_control: StepControl = field(default_factory=StepControl)
-    force_tol: float = 1e-8
+    force_tol: float = 1e-6
     max_iterations: int = 20
     solver: LinearSolver | None = None
     line_search: bool = True
@@ -108,8 +111,10 @@ class ImplicitIntegrator:
             last.update(q=q.copy(), v=v, a=a, f_int=f_int, f_ext=f_ext, state=trial)
             return r[free], J
 
+        f_ext_new = system.external_force(q, t_new)
         reference = max(float(np.linalg.norm(f_ext_old[free])), float(np.linalg.norm(
-            f_int_old[free])), float(np.linalg.norm((mass * start.qddot)[free])))
+            f_ext_new[free])), float(np.linalg.norm(f_int_old[free])),
+            float(np.linalg.norm((mass * start.qddot)[free])))
         try:
             # force_atol: accept outright a predictor (or iterate) whose residual is at
             # round-off level, where the energy criterion cannot be met any more

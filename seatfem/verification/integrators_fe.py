@@ -5,6 +5,7 @@
   eigenvalues of ``M⁻¹K``, for Tri3 and Quad4R meshes, regular and distorted;
 * central difference on a small mesh is neutrally stable at ``0.98 · 2/ω_max`` and grows by the
   closed-form root at ``1.02 · 2/ω_max``;
+* explicit and implicit runs of a slowly loaded strip end at its static solution;
 * a block on a viscoelastic foam layer, settled dynamically (explicitly and implicitly), ends at
   the static solution of the long-term foam.
 """
@@ -25,7 +26,8 @@ from seatfem.integrators.static import Static
 from seatfem.integrators.step_control import StepControl
 from seatfem.materials import LinearElastic, saf6060, saf6060_foam
 from seatfem.mesh import rectangle
-from seatfem.model import Body, Dirichlet, Model, Ramp, RigidBody, RigidDirichlet
+from seatfem.model import (Body, Dirichlet, Model, NodalLoad, Ramp, RigidBody, RigidDirichlet,
+                           SmoothStep)
 from seatfem.verification import integrator_theory as theory
 from seatfem.verification.record import Record
 
@@ -149,6 +151,40 @@ def mesh_central_difference_diverges_above_limit() -> Record:
                        " per step (closed-form root)")
 
 
+def loaded_strip():
+    """A 0.2 × 0.02 m strip (20 × 2 Quad4R, E = 1 MPa), clamped at the left end, pulled at the
+    right end by 200 N (about 1 % strain) that rises as a quintic smooth step over 0.25 s, ten
+    periods of its first axial mode (T1 = 4L/c ≈ 24 ms); no gravity."""
+    mesh = rectangle(0.2, 0.02, 20, 2, "quad4", part="strip")
+    left, right = mesh.node_sets["left"], mesh.node_sets["right"]
+    return Model(mesh, [Body(mesh, "strip", Quad4R(), LinearElastic(E, NU, RHO))],
+                 gravity=(0.0, 0.0), dirichlet=[Dirichlet(left, 0), Dirichlet(left, 1)],
+                 loads=[NodalLoad(right, 0, 200.0 / right.size, SmoothStep(0.0, 0.25))])
+
+
+def _slow_load(integrator) -> Record:
+    model = loaded_strip()
+    static = Static(model, steps=4).solve(0.25)
+    end = integrator.advance(model, initial_state(model), 0.25)
+    tip = model.mesh.node_sets["right"]
+    dofs = 2 * tip   # no rigid bodies: generalised dof 2·node is u_x of the node
+    name = type(integrator).__name__
+    return Record(f"slow_load_{name.lower()}", float(np.mean(end.q[dofs])),
+                  float(np.mean(static.q[dofs])), 5e-3, unit="m",
+                  note=f"strip, 200 N smooth-stepped over 10 T1: {name} tip u_x at the end vs "
+                       "the static solution")
+
+
+def slow_load_explicit() -> Record:
+    """Central difference on the slowly loaded strip ends at the static tip displacement."""
+    return _slow_load(CentralDifference())
+
+
+def slow_load_implicit() -> Record:
+    """HHT (α = −0.05, Δt = 2.5 ms ≈ T1/10) on the same load ends at the same place."""
+    return _slow_load(HHT(alpha=-0.05, step_control=StepControl(initial=2.5e-3, fixed=True)))
+
+
 def foam_block(material, mass: float = 10.0):
     """A 0.1 × 0.04 m foam layer (5 × 2 Quad4R) on a fixed base, with a rigid block of ``mass``
     kg made of its top nodes, free to move vertically only; gravity −y."""
@@ -189,5 +225,6 @@ def foam_settling_implicit() -> Record:
 PROBLEMS = [wave_speed, stable_step_tri3_regular, stable_step_tri3_distorted,
             stable_step_quad4r_regular, stable_step_quad4r_distorted,
             mesh_central_difference_stable_below_limit,
-            mesh_central_difference_diverges_above_limit, foam_settling_explicit,
+            mesh_central_difference_diverges_above_limit, slow_load_explicit,
+            slow_load_implicit, foam_settling_explicit,
             foam_settling_implicit]
