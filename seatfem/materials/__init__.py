@@ -2,7 +2,16 @@
 the study's presets, a Drucker stability check, a homogeneous material-point driver and fitting.
 
 Every model is 3D and vectorised over leading dimensions; plane-strain F takes a closed-form
-fast path. See :class:`seatfem.materials.base.Material` for the interface.
+fast path. See :class:`seatfem.materials.base.Material` for the interface. An element calls:
+
+>>> import numpy as np
+>>> from seatfem.materials import saf6060
+>>> foam = saf6060()                                        # hyperfoam + Prony, long-term moduli
+>>> F = np.tile(np.diag([1.0, 0.5, 1.0]), (2, 4, 1, 1))    # (n_el, n_qp, 3, 3): 50 % compression
+>>> state = foam.initial_state(F.shape[:2])
+>>> P, state = foam.first_piola_kirchhoff(F, state, dt=1e-4)
+>>> P.shape, round(float(P[0, 0, 1, 1]), 1)                 # Pa, nominal stress in y
+((2, 4, 3, 3), -3955.3)
 """
 
 from seatfem.materials.base import Material
