@@ -137,3 +137,15 @@ def test_small_strain_constants_of_every_model_match_its_declared_moduli(materia
     assert K0 == pytest.approx(material.bulk_modulus, rel=1e-10)
     assert E0 == pytest.approx(base.youngs_modulus, rel=1e-6)
     assert nu0 == pytest.approx(base.poissons_ratio, rel=1e-6, abs=1e-9)
+
+
+def test_docstring_examples_of_the_materials_hold():
+    import doctest
+    import importlib
+    import pkgutil
+
+    import seatfem.materials as package
+    modules = [package] + [importlib.import_module(f"seatfem.materials.{m.name}")
+                           for m in pkgutil.iter_modules(package.__path__)]
+    failures = sum(doctest.testmod(module, verbose=False).failed for module in modules)
+    assert failures == 0
