@@ -3,7 +3,7 @@
 A muscle block (Quad4R, polynomial + Prony, ``muscle()``) pressed by gravity and a top load
 into a cushion (Quad4R, SAF 6060 hyperfoam + Prony, ``saf6060()``) through penalty contact
 with friction; cushion base fixed. Half the elements in each part. For each size the run first
-settles 20 increments into contact, then times runs of ``--increments`` and of twice as many
+settles 100 increments into contact (past the chatter of the first impact), then times runs of ``--increments`` and of twice as many
 increments of ``CentralDifference`` (stable step re-estimated every 100 increments): their
 difference is the cost of that many increments without the start-up of a run. It reports µs per
 element-cycle; a least-squares fit of ``log(time per increment)`` on ``log(n_elements)`` gives
@@ -50,7 +50,9 @@ def stacked_mesh(n_elements: int, width: float = 0.5, cushion: float = 0.08,
     low = rectangle(width, cushion, nx, ny, part="cushion")
     high = rectangle(width, tissue, nx, ny, origin=(0.0, cushion), part="muscle")
     offset = low.n_points
-    points = np.vstack([low.points, high.points])
+    # the muscle starts 1 % of a cushion cell into the cushion, so contact is on from the start
+    overlap = 0.01 * cushion / ny
+    points = np.vstack([low.points, high.points - (0.0, overlap)])
     blocks = [CellBlock("quad4", low.blocks[0].cells, "cushion"),
               CellBlock("quad4", high.blocks[0].cells + offset, "muscle")]
     node_sets = {"cushion_bottom": low.node_sets["bottom"], "cushion_top": low.node_sets["top"],
@@ -153,7 +155,7 @@ def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
     start = initial_state(model)
     dt = CentralDifference().safety_factor * model.stable_time_step(start.q, start.system_state)
     cd = CentralDifference(reestimate_every=100)
-    settled = cd.advance(model, start, 20 * dt)                        # into contact
+    settled = cd.advance(model, start, 100 * dt)   # past the first contact chatter
     samples, shares = [], []
     for _ in range(repeats):   # the difference of two run lengths removes the start-up cost
         t0 = time.perf_counter()
