@@ -4,8 +4,8 @@ A muscle block (Quad4R, polynomial + Prony, ``muscle()``) pressed by gravity and
 into a cushion (Quad4R, SAF 6060 hyperfoam + Prony, ``saf6060()``) through penalty contact
 with friction; cushion base fixed. Half the elements in each part. For each size the run first
 settles 100 increments into contact (past the chatter of the first impact), then times runs
-of ``--increments`` and of twice as many increments of ``CentralDifference`` (stable step re-estimated every 100 increments): their
-difference is the cost of that many increments without the start-up of a run. It reports µs per
+of ``--increments`` and of twice as many increments of ``CentralDifference`` (stable step
+re-estimated every 100 increments): their difference is the cost of that many increments without the start-up of a run. It reports µs per
 element-cycle; a least-squares fit of ``log(time per increment)`` on ``log(n_elements)`` gives
 the growth exponent. The breakdown times each part of the increment alone at the state reached
 (median of repeats): material calls, the rest of the bodies (kinematics, hourglass, bulk
