@@ -1,9 +1,11 @@
-"""Scatter pair forces and stiffness blocks onto the nodes of the whole mesh."""
+"""Collect pair forces and stiffness blocks, and scatter them onto the nodes of the whole mesh."""
 
 from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
+
+from seatfem.contact.state import OPEN, ContactState
 
 
 def pair_dofs(nodes: np.ndarray) -> np.ndarray:
@@ -23,3 +25,36 @@ def scatter_matrix(n_points: int, dofs: np.ndarray, blocks: np.ndarray) -> sp.cs
     rows = np.broadcast_to(dofs[:, :, None], blocks.shape).ravel()
     cols = np.broadcast_to(dofs[:, None, :], blocks.shape).ravel()
     return sp.csr_matrix((blocks.ravel(), (rows, cols)), shape=(n, n))
+
+
+class PairCollector:
+    """Per-slave results of one call and the pair blocks to scatter, filled pair group by group."""
+
+    def __init__(self, k: int, state: ContactState):
+        self.gap = np.full(k, np.inf)
+        self.normal, self.tangential = np.zeros(k), np.zeros(k)
+        self.segment = np.full(k, -1, dtype=np.int64)
+        self.stick_xi = np.zeros(k)
+        self.slip, self.dissipation = state.slip.copy(), state.dissipation.copy()
+        self.damping_work = state.damping_work.copy()
+        self.status = np.full(k, OPEN, dtype=np.int8)
+        self.slave_force = np.zeros((k, 2))
+        self._dofs, self._forces, self._blocks = [], [], []
+
+    def add(self, slaves: np.ndarray, nodes: np.ndarray, forces: np.ndarray, blocks) -> None:
+        """Pairs of slave indices ``slaves`` (p,), nodes (p, 3), forces (p, 6), blocks (p, 6, 6)."""
+        self.slave_force[slaves] = forces[:, :2]
+        self._dofs.append(pair_dofs(nodes))
+        self._forces.append(forces)
+        if blocks is not None:
+            self._blocks.append(blocks)
+
+    def stacked_dofs(self) -> np.ndarray:
+        return np.concatenate(self._dofs) if self._dofs else np.zeros((0, 6), dtype=np.int64)
+
+    def stacked_forces(self) -> tuple[np.ndarray, np.ndarray]:
+        forces = np.concatenate(self._forces) if self._forces else np.zeros((0, 6))
+        return self.stacked_dofs(), forces
+
+    def stacked_blocks(self) -> np.ndarray:
+        return np.concatenate(self._blocks) if self._blocks else np.zeros((0, 6, 6))

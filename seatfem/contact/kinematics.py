@@ -149,3 +149,9 @@ def vertex_pair(xs: np.ndarray, xv: np.ndarray, sign: np.ndarray, slot: np.ndarr
     h[rows, np.arange(2)[None, :, None], vj] = -block
     h[rows, vi, np.arange(2)[None, None, :]] = -block
     return sign * rho, normal, d_gap, h
+
+
+def unit_normals(x: np.ndarray, edges: np.ndarray) -> np.ndarray:
+    """Outward unit normals ``(t_y, −t_x)/|t|`` of segments, (p, 2)."""
+    t = x[edges[:, 1]] - x[edges[:, 0]]
+    return np.stack([t[:, 1], -t[:, 0]], axis=1) / np.hypot(t[:, 0], t[:, 1])[:, None]

@@ -13,7 +13,12 @@ Slave nodes (the cushion top) are kept out of master segments (the body's skin).
 3. *forces* — normal pressure ``p = ε·(−g)`` (ε the penalty in Pa/m), nodal force
    ``F_N = p ℓ h`` (ℓ tributary length of the slave node on the reference surface, h the
    thickness), shared between the master nodes by the shape functions; Coulomb friction by
-   the return mapping of :mod:`seatfem.contact.friction`.
+   the return mapping of :mod:`seatfem.contact.friction`; an optional normal damping
+   ``−c ġ`` (never pulling). At a convex corner the nearest segment switches at the bisector:
+   the force keeps its size and turns by the corner angle (segments are not smoothed).
+
+A contact present at t = 0 sticks where it is: :meth:`PenaltyContact.initial_state` records
+every slave node's foot point in the reference configuration.
 
 Sign convention: :meth:`PenaltyContact.force` returns the force the contact exerts *on* the
 nodes, ``(n_points, 2)``; :meth:`PenaltyContact.tangent` returns ``K = ∂f/∂x``.
@@ -27,12 +32,12 @@ from dataclasses import replace
 import numpy as np
 import scipy.sparse as sp
 
-from seatfem.contact.assembly import pair_dofs, scatter_forces, scatter_matrix
+from seatfem.contact.assembly import PairCollector, scatter_forces, scatter_matrix
 from seatfem.contact.friction import pair_forces, pair_tangent, return_mapping
+from seatfem.contact.kinematics import segment_pair, unit_normals, vertex_pair
 from seatfem.contact.parameters import positive_per_node
-from seatfem.contact.kinematics import segment_pair, vertex_pair
 from seatfem.contact.search import SegmentSearch, closest_segment
-from seatfem.contact.state import OPEN, SLIP, STICK, ContactReport, ContactState
+from seatfem.contact.state import SLIP, STICK, ContactReport, ContactState
 from seatfem.contact.surface import MasterSurface, tributary_lengths
 from seatfem.errors import InputError, check_range
 
@@ -189,7 +194,7 @@ class PenaltyContact:
         at_start, at_end = near & (xi_raw < low), near & (xi_raw > high)
         neighbour = np.where(at_start, self.surface.previous[seg], self.surface.next[seg])
         vertex = (at_start | at_end) & (neighbour >= 0)   # open chain ends: no contact
-        out = _Pairs(self.slave_nodes.size, state)
+        out = PairCollector(self.slave_nodes.size, state)
         # an open node remembers its foot point: if it touches in the next call, that is where
         # it entered, and its stick point starts there (friction acts in the first contact step)
         out.gap[inside] = line_gap[inside]
@@ -260,7 +265,7 @@ class PenaltyContact:
         slot = np.where(at_start, 1, 2)
         xv = x[np.where(at_start, edges[:, 0], edges[:, 1])]
         xs = x[self.slave_nodes[v]]
-        pseudo_normal = _unit_normals(x, edges) + _unit_normals(x, self.master_edges[neighbour])
+        pseudo_normal = unit_normals(x, edges) + unit_normals(x, self.master_edges[neighbour])
         sign = np.where(np.einsum("pi,pi->p", xs - xv, pseudo_normal) < 0.0, -1.0, 1.0)
         g, _, d_gap, h_gap = vertex_pair(xs, xv, sign, slot, with_tangent)
         out.gap[v] = g
@@ -315,42 +320,3 @@ class PenaltyContact:
             warnings.warn(f"slave node {node} penetrates the master by {-gap[index]:.3g} m, more "
                           f"than half its element size ({self.element_size[index]:.3g} m){where}",
                           PenetrationWarning, stacklevel=3)
-
-
-def _unit_normals(x: np.ndarray, edges: np.ndarray) -> np.ndarray:
-    """Outward unit normals ``(t_y, −t_x)/|t|`` of segments, (p, 2)."""
-    t = x[edges[:, 1]] - x[edges[:, 0]]
-    return np.stack([t[:, 1], -t[:, 0]], axis=1) / np.hypot(t[:, 0], t[:, 1])[:, None]
-
-
-class _Pairs:
-    """Per-slave results of one call and the pair blocks to scatter, filled pair group by group."""
-
-    def __init__(self, k: int, state: ContactState):
-        self.gap = np.full(k, np.inf)
-        self.normal, self.tangential = np.zeros(k), np.zeros(k)
-        self.segment = np.full(k, -1, dtype=np.int64)
-        self.stick_xi = np.zeros(k)
-        self.slip, self.dissipation = state.slip.copy(), state.dissipation.copy()
-        self.damping_work = state.damping_work.copy()
-        self.status = np.full(k, OPEN, dtype=np.int8)
-        self.slave_force = np.zeros((k, 2))
-        self._dofs, self._forces, self._blocks = [], [], []
-
-    def add(self, slaves: np.ndarray, nodes: np.ndarray, forces: np.ndarray, blocks) -> None:
-        """Pairs of slave indices ``slaves`` (p,), nodes (p, 3), forces (p, 6), blocks (p, 6, 6)."""
-        self.slave_force[slaves] = forces[:, :2]
-        self._dofs.append(pair_dofs(nodes))
-        self._forces.append(forces)
-        if blocks is not None:
-            self._blocks.append(blocks)
-
-    def stacked_dofs(self) -> np.ndarray:
-        return np.concatenate(self._dofs) if self._dofs else np.zeros((0, 6), dtype=np.int64)
-
-    def stacked_forces(self) -> tuple[np.ndarray, np.ndarray]:
-        forces = np.concatenate(self._forces) if self._forces else np.zeros((0, 6))
-        return self.stacked_dofs(), forces
-
-    def stacked_blocks(self) -> np.ndarray:
-        return np.concatenate(self._blocks) if self._blocks else np.zeros((0, 6, 6))
