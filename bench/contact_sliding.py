@@ -15,11 +15,13 @@ import numpy as np
 from seatfem.verification import contact_benchmarks as cb
 
 
-def sliding(E: float, nx: int, width: float) -> tuple[float, float, float]:
+def sliding(E: float, nx: int, width: float, elastic_floor: bool = False
+            ) -> tuple[float, float, float]:
     """(stopping-time error, stopping-distance error, wall s) of one sliding-block run."""
     mu, v0 = 0.5, 1.0
     start = time.perf_counter()
-    model, _, block, q0 = cb.sliding_block_model(mu, nx=nx, E=E, width=width)
+    model, _, block, q0 = cb.sliding_block_model(mu, nx=nx, E=E, width=width,
+                                                 elastic_floor=elastic_floor)
     t, x, v = cb._centre_of_mass_history(model, block, cb._launch(model, block, q0, v0),
                                          1.1 * v0 / (mu * cb.G))
     sliding_phase = (v < 0.9 * v0) & (v > 0.1 * v0)
@@ -42,13 +44,16 @@ def incline(tan_theta: float) -> tuple[float, float]:
 
 def main():
     figures = {}
-    for E, nx, width in ((2.0e6, 5, 0.1), (1.0e7, 5, 0.1), (2.0e6, 10, 0.1), (2.0e6, 10, 0.2)):
-        e_t, e_d, wall = sliding(E, nx, width)
-        key = f"E{E:.0e}_nx{nx}_w{width}"
+    for E, nx, width, elastic in ((2.0e6, 5, 0.1, False), (1.0e7, 5, 0.1, False),
+                                  (2.0e6, 10, 0.1, False), (2.0e6, 10, 0.2, False),
+                                  (2.0e6, 5, 0.1, True)):
+        e_t, e_d, wall = sliding(E, nx, width, elastic)
+        key = f"E{E:.0e}_nx{nx}_w{width}" + ("_elastic_floor" if elastic else "")
         figures[f"sliding_time_error_{key}"] = e_t
         figures[f"sliding_distance_error_{key}"] = e_d
         figures[f"sliding_wall_s_{key}"] = wall
-        print(f"sliding block E = {E:.0e} Pa, {nx} cells, width {width} m: stop time "
+        print(f"sliding block E = {E:.0e} Pa, {nx} cells, width {width} m"
+              f"{', elastic floor' if elastic else ''}: stop time "
               f"{100 * e_t:+.3f} %, distance {100 * e_d:+.3f} %, {wall:.2f} s")
     for tan_theta in (0.2, 0.75, 1.0, 1.5):
         value, wall = incline(tan_theta)

@@ -97,8 +97,12 @@ def _node_dofs(model: Model, nodes: np.ndarray, component: int) -> np.ndarray:
 
 
 def sliding_block_model(friction: float, gravity=(0.0, -G), nx: int = 5, height: float = 0.02,
-                        damping_ratio: float = 0.0, E: float = 2.0e6, width: float = 0.1):
-    """A ``width`` × ``height`` elastic block (1000 kg/m³) on a long fixed floor, for explicit runs.
+                        damping_ratio: float = 0.0, E: float = 2.0e6, width: float = 0.1,
+                        elastic_floor: bool = False):
+    """A ``width`` × ``height`` elastic block (1000 kg/m³) on a long floor, for explicit runs.
+
+    The floor is fixed (default) or, with ``elastic_floor``, made of the block's material and
+    held only at its bottom, so that the master surface deforms under the sliding block.
 
     ``damping_ratio`` is the fraction of critical damping given to the contact springs. While
     the block slides, its micron-deep penalty contact chatters (nodes open and close, the block
@@ -119,10 +123,10 @@ def sliding_block_model(friction: float, gravity=(0.0, -G), nx: int = 5, height:
     penalty = M / height
     damping = critical_damping(penalty, rho * height / 2.0, ratio=damping_ratio)
     contact = floor_contact(mesh, penalty, friction, damping)
-    # the floor is fixed: a heavy material keeps its elements and nodes from limiting the step
-    heavy = LinearElastic(E, nu, 1.0e3 * rho)
-    bodies = [Body(mesh, "block", Quad4(), material), Body(mesh, "floor", Quad4(), heavy)]
-    floor_nodes = mesh.part_nodes("floor")
+    # a fixed floor gets a heavy material, so that its elements do not limit the step
+    floor_material = material if elastic_floor else LinearElastic(E, nu, 1.0e3 * rho)
+    bodies = [Body(mesh, "block", Quad4(), material), Body(mesh, "floor", Quad4(), floor_material)]
+    floor_nodes = mesh.node_sets["floor_bottom"] if elastic_floor else mesh.part_nodes("floor")
     model = Model(mesh, bodies, contacts=[contact], gravity=gravity,
                   dirichlet=[Dirichlet(floor_nodes, 0), Dirichlet(floor_nodes, 1)])
     block = mesh.part_nodes("block")
@@ -156,10 +160,10 @@ def _launch(model, block, q0, v0):
     return initial_state(model, q0, qdot)
 
 
-def sliding_block_stops():
+def sliding_block_stops(elastic_floor: bool = False):
     """Block launched at v0 = 1 m/s with μ = 0.5: stops after v0²/(2μg) in v0/(μg)."""
     mu, v0 = 0.5, 1.0
-    model, contact, block, q0 = sliding_block_model(mu)
+    model, contact, block, q0 = sliding_block_model(mu, elastic_floor=elastic_floor)
     t_ref, d_ref = v0 / (mu * G), v0 ** 2 / (2.0 * mu * G)
     t, x, v = _centre_of_mass_history(model, block, _launch(model, block, q0, v0), 1.1 * t_ref)
     sliding = (v < 0.9 * v0) & (v > 0.1 * v0)
@@ -167,10 +171,17 @@ def sliding_block_stops():
     t_stop = -intercept / slope
     d_stop = float(x[-1])
     err = max(abs(t_stop - t_ref) / t_ref, abs(d_stop - d_ref) / d_ref)
-    return Record("sliding_block_stops", d_stop, d_ref, 1.0e-2, error=err, unit="m",
+    name = "sliding_block_on_elastic_floor_stops" if elastic_floor else "sliding_block_stops"
+    return Record(name, d_stop, d_ref, 1.0e-2, error=err, unit="m",
                   note=f"stopping time {t_stop:.5f} s (velocity fit) vs {t_ref:.5f} s, distance "
-                       f"{d_stop:.5f} m (at rest) vs {d_ref:.5f} m; 10x1 Quad4 block, central "
+                       f"{d_stop:.5f} m (at rest) vs {d_ref:.5f} m; 5x1 Quad4 block on a "
+                       f"{'deformable' if elastic_floor else 'fixed'} floor, central "
                        "difference; error is the larger of the two")
+
+
+def sliding_block_on_elastic_floor_stops():
+    """Deformable on deformable: the block slides over an elastic floor held at its bottom."""
+    return sliding_block_stops(elastic_floor=True)
 
 
 def _incline(tan_theta: float, mu: float, duration: float):
@@ -204,7 +215,8 @@ def incline_slides():
                   note="slope of the centre-of-mass velocity over 0.02-0.1 s, tan θ = 0.75")
 
 
-PROBLEMS = [contact_patch_test, sliding_block_stops, incline_sticks, incline_slides]
+PROBLEMS = [contact_patch_test, sliding_block_stops, sliding_block_on_elastic_floor_stops,
+            incline_sticks, incline_slides]
 
 
 def rigid_weight_on_block():
