@@ -196,15 +196,16 @@ class CentralDifference:
             h = min(dt, t_end - t)
             if t_end - t - h < 1e-9 * h:
                 h = t_end - t
-            # kick and drift
-            v += (0.5 * h) * a
+            # kick and drift (in place: no per-increment allocation here)
+            np.multiply(a, 0.5 * h, out=work)
+            v += work
             np.multiply(v, h, out=dq)
             q += dq
             t_new = t + h
             bc = system.prescribed(t_new)
-            dq[bc.dofs] = bc.u - (q[bc.dofs] - dq[bc.dofs])
-            q[bc.dofs] = bc.u
-            v[bc.dofs] = dq[bc.dofs] / h
+            p = bc.dofs
+            dq_p = bc.u - (q[p] - dq[p])
+            dq[p], q[p], v[p] = dq_p, bc.u, dq_p / h
             # forces at the new configuration (history advanced over h)
             try:
                 f_int_new, state_new = system.internal_force(q, v, h, state)
@@ -215,14 +216,15 @@ class CentralDifference:
             # kick
             np.subtract(f_ext_new, f_int_new, out=a)
             a *= inv_m
-            a[bc.dofs] = bc.a
-            v += (0.5 * h) * a
-            v[bc.dofs] = bc.v
+            a[p] = bc.a
+            np.multiply(a, 0.5 * h, out=work)
+            v += work
+            v[p] = bc.v
             # energy balance (trapezoidal works)
-            reaction_new = mass[bc.dofs] * bc.a + f_int_new[bc.dofs] - f_ext_new[bc.dofs]
-            w_int += 0.5 * float(dq @ (f_int + f_int_new))
-            w_ext += 0.5 * float(dq @ (f_ext + f_ext_new))
-            w_reac += 0.5 * float(dq[bc.dofs] @ (reaction + reaction_new))
+            reaction_new = mass[p] * bc.a + f_int_new[p] - f_ext_new[p]
+            w_int += 0.5 * (float(dq @ f_int) + float(dq @ f_int_new))
+            w_ext += 0.5 * (float(dq @ f_ext) + float(dq @ f_ext_new))
+            w_reac += 0.5 * float(dq_p @ (reaction + reaction_new))
             kinetic = scheme_kinetic_energy(mass, v, a, h, work)
             if w_int < lowest:
                 lowest = w_int
