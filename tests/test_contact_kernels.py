@@ -196,3 +196,23 @@ def test_convex_corner_keeps_the_force_size_and_turns_by_at_most_the_corner_angl
     np.testing.assert_allclose(np.linalg.norm(forces, axis=1), 1e3, rtol=1e-9)
     angles = np.degrees(np.arctan2(forces[:, 0], forces[:, 1]))
     assert np.max(np.abs(np.diff(angles))) <= 20.0 + 1e-9
+
+
+def test_elastic_energy_is_the_work_of_the_contact_force():
+    """Press a row of nodes into a flat master in 50 steps, then drag it inside the stick
+    range: the work done against the contact forces equals the reported elastic energy."""
+    contact, points = flat_master(friction=0.5)
+    x = points.copy()
+    state = contact.initial_state()
+    f, state = contact.force(x, 0.0, state)
+    work = 0.0
+    path = [np.array([0.0, -2e-5])] * 50 + [np.array([1e-5, 0.0])] * 20
+    for step in path:
+        x_new = x.copy()
+        x_new[contact.slave_nodes] += step
+        f_new, state = contact.force(x_new, 0.0, state)
+        work -= 0.5 * np.sum((f + f_new) * (x_new - x))        # trapezoidal work on the nodes
+        x, f = x_new, f_new
+    report = contact.report(x, state)
+    assert np.all(report.status == STICK)
+    np.testing.assert_allclose(work, report.elastic_energy, rtol=1e-12)

@@ -179,7 +179,10 @@ class PenaltyContact:
                              state.slip.copy(), state.normal_force.copy(),
                              state.tangential_force.copy(), float(state.normal_force.sum()),
                              float(state.tangential_force.sum()), state.slave_force.sum(axis=0),
-                             float(state.dissipation.sum()))
+                             float(state.dissipation.sum()),
+                             float(np.sum(state.normal_force ** 2 / (2.0 * self.k_normal)
+                                          + state.tangential_force ** 2 / (2.0 * self.k_tangent))),
+                             float(state.damping_work.sum()))
 
     # -- the work -------------------------------------------------------------------------------
     def _evaluate(self, x, dt, state, with_tangent, time=None, step=None):

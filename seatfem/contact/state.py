@@ -69,6 +69,9 @@ class ContactReport:
     total_normal_force, total_tangential_force : N, sums over the slave nodes.
     resultant : (2,) N, vector sum of the contact forces on the slave nodes.
     dissipation : J, frictional work so far.
+    elastic_energy : J, energy stored in the penalty springs, ``Σ F_N²/(2k_N) + F_T²/(2k_T)``
+        (with contact damping the normal force includes its viscous part).
+    damping_work : J, work of the normal contact damping so far.
     """
 
     slave_nodes: np.ndarray
@@ -83,3 +86,5 @@ class ContactReport:
     total_tangential_force: float
     resultant: np.ndarray
     dissipation: float
+    elastic_energy: float
+    damping_work: float
