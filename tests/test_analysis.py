@@ -123,3 +123,16 @@ def test_energy_components_of_a_foam_settle():
     # gravity is constant: its work is exactly f_ext · (q − q0), with q0 = 0
     assert parts["external_work_J"] == pytest.approx(
         model.external_force(result.final.q, 0.2) @ result.final.q, rel=1e-9)
+
+
+def test_progress_bar_shows_simulated_time_and_step(capsys):
+    chain = SpringChain(stiffness=[100.0], point_mass=[0.0, 1.0], fixed=[0])
+    Analysis(chain, [Step("free", 1.0, CentralDifference())]).run(q0=[0.0, 0.01])
+    err = capsys.readouterr().err
+    assert "free" in err and "1/1 s" in err
+
+
+def test_quiet_analysis_prints_nothing(capsys):
+    chain = SpringChain(stiffness=[100.0], point_mass=[0.0, 1.0], fixed=[0])
+    Analysis(chain, [Step("free", 1.0, CentralDifference())], quiet=True).run(q0=[0.0, 0.01])
+    assert capsys.readouterr().err == ""

@@ -149,3 +149,19 @@ def test_newton_failure_cuts_the_step_back():
         system, initial_state(system, q=[0.0, 1.0]), 1.0)
     assert end.time == pytest.approx(1.0) and end.time_step <= 0.05
     assert end.q[1] == pytest.approx(math.cos(1.0), rel=2e-3)
+
+
+def test_an_inverted_element_stops_the_run_with_time_step_and_element():
+    class Inverting(SpringChain):
+        def internal_force(self, q, qdot, dt, state):
+            if q[1] > 0.5:
+                raise NumericalFailure("inverted element (det F = -0.01)", element=7)
+            return super().internal_force(q, qdot, dt, state)
+
+    system = Inverting(stiffness=[1.0], point_mass=[0.0, 1.0], fixed=[0],
+                       load=lambda t: np.array([0.0, 1.0]))
+    with pytest.raises(NumericalFailure) as failure:
+        CentralDifference(time_step=0.01).advance(system, initial_state(system), 5.0)
+    error = failure.value
+    assert error.element == 7 and error.step > 0 and 0.9 < error.time < 1.1  # 1 − cos t = 0.5
+    assert "inverted element" in str(error) and "element 7" in str(error)
