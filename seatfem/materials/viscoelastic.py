@@ -15,7 +15,8 @@ Since ``S = f_d S₀^dev + f_v S₀^vol + S_H`` with ``f_d = 1 − Σ g_i (1 −
 history part ``S_H`` fixed during the increment, the algorithmic tangent is the tangent of the
 base response with its deviator scaled by ``f_d`` and its mean by ``f_v``, plus ``δ_ik S_H,JL``.
 
-``moduli="long-term"`` reads the base constants as long-term moduli (the instantaneous deviator
+With ``k = g`` (every preset) each arm sees the whole ``ΔS₀``, so the state keeps S₀ and the
+arms only. ``moduli="long-term"`` reads the base constants as long-term moduli (the instantaneous deviator
 is the base deviator divided by ``1 − Σg``, the mean by ``1 − Σk``); ``"instantaneous"`` reads
 them as instantaneous.
 """

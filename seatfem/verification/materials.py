@@ -126,10 +126,15 @@ def closed_form_stress_svk():
 # derivatives: tangent and energy
 
 
+def _hyperelastic_models():
+    return [saf6060(prony=False), Hyperfoam([5e3, -1e3], [12.0, -3.0], [0.0, 0.2], 60.0), muscle_polynomial(),
+            NeoHookean(1e3, 2e4, 1.0), LinearElastic(20e3, 0.3, 60.0), SaintVenantKirchhoff(20e3, 0.3, 60.0)]
+
+
 def _all_models():
-    return [saf6060(prony=False), muscle_polynomial(), NeoHookean(1e3, 2e4, 1.0),
-            LinearElastic(20e3, 0.3, 60.0), SaintVenantKirchhoff(20e3, 0.3, 60.0), saf6060(), muscle(),
-            elastic15000(), Viscoelastic(LinearElastic(20e3, 0.3, 60.0), [0.3, 0.2], [0.01, 0.1], k=[0.1, 0.0])]
+    return _hyperelastic_models() + [
+        saf6060(), muscle(), elastic15000(),
+        Viscoelastic(LinearElastic(20e3, 0.3, 60.0), [0.3, 0.2], [0.01, 0.1], k=[0.1, 0.0])]
 
 
 def _fd_tangent(material, F, state, dt, h=1e-6):
@@ -163,7 +168,7 @@ def stress_is_energy_derivative():
     """Max relative error of P against central differences of the strain energy W(F)."""
     F = sample_deformations()
     error, h = 0.0, 1e-6
-    for m in _all_models()[:5]:
+    for m in _hyperelastic_models():
         P, _ = m.first_piola_kirchhoff(F)
         fd = np.zeros_like(P)
         for k in range(3):
@@ -174,7 +179,7 @@ def stress_is_energy_derivative():
         scale = np.maximum(np.abs(P).max(axis=(1, 2)), m.shear_modulus)
         error = max(error, float((np.abs(P - fd).max(axis=(1, 2)) / scale).max()))
     return Record("stress_is_energy_derivative", error, 0.0, 1e-6, error=error,
-                  note="P = ∂W/∂F for the five hyperelastic models, central differences h = 1e-6")
+                  note="P = ∂W/∂F for the hyperelastic models (β = 0 included), central differences h = 1e-6")
 
 
 # ---------------------------------------------------------------------------------------------
