@@ -216,3 +216,37 @@ def test_elastic_energy_is_the_work_of_the_contact_force():
     report = contact.report(x, state)
     assert np.all(report.status == STICK)
     np.testing.assert_allclose(work, report.elastic_energy, rtol=1e-12)
+
+
+def test_stick_point_is_carried_across_the_seam_of_a_closed_loop():
+    """A node stuck on a closed master loop (a 12-gon, body inside) moves over the vertex where
+    the loop's numbering starts again: the stick force is k_T times the arc length between the
+    old and the new foot point."""
+    n = 12
+    angle = np.linspace(0.0, 2.0 * np.pi, n, endpoint=False)             # vertex 0 at (1, 0)
+    loop = np.column_stack([np.cos(angle), np.sin(angle)])                 # counter-clockwise
+    edges = np.column_stack([np.arange(n), np.roll(np.arange(n), -1)])
+    # 1 cm inside, just below and just above the seam vertex; crossing the bisector of a
+    # convex corner moves the foot point by 2 g tan(15°) on top of the slide, so μ = 2 keeps
+    # the node in stick
+    old = 0.956 * np.array([np.cos(-0.0025), np.sin(-0.0025)])             # under segment 11
+    new = 0.956 * np.array([np.cos(0.0025), np.sin(0.0025)])               # under segment 0
+    points = np.vstack([loop, old])
+    contact = PenaltyContact([n], edges, points, 1.0, 1e6, 2.0, tributary=0.1)
+    assert contact.surface.closed[0]
+    state = contact.initial_state()
+    assert state.segment[0] == n - 1
+    x = points.copy()
+    x[n] = new
+    f, trial = contact.force(x, 0.0, state)
+    assert trial.segment[0] == 0 and trial.status[0] == STICK
+
+    def foot_distance_from_vertex0(p, a, b):
+        t = b - a
+        foot = a + np.dot(p - a, t) / np.dot(t, t) * t
+        return np.linalg.norm(foot - loop[0])
+
+    arc = (foot_distance_from_vertex0(old, loop[n - 1], loop[0])
+           + foot_distance_from_vertex0(new, loop[0], loop[1]))
+    np.testing.assert_allclose(abs(trial.tangential_force[0]), contact.k_tangent[0] * arc,
+                               rtol=1e-12)
