@@ -128,7 +128,9 @@ def plot_drucker_ranges(out_dir) -> Path:
     ax.invert_yaxis()
     ax.axvline(0.0, color="black", lw=0.8)
     ax.set_xlabel("nominal strain (compression < 0 < tension), examined −0.9 … +9")
-    ax.set_title("Drucker-stable ranges (bars end where the material becomes unstable)", fontsize=10)
+    ax.set_title("Drucker-stable ranges of the hyperelastic laws (bars end where the material becomes "
+                 "unstable);\nwith k = g the Prony series scales the whole stress, so instantaneous and "
+                 "long-term ranges coincide", fontsize=10)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=3, fontsize=9)
     ax.grid(True, axis="x", alpha=0.3)
     fig.tight_layout()
