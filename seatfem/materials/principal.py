@@ -166,7 +166,10 @@ def dilatational_modulus(r: PrincipalResponse) -> np.ndarray:
     """P-wave modulus ``max_a max(D_aa, D_aa − τ_a)`` in Pa (equals K + 4G/3 at small strain).
 
     ``D_aa − τ_a`` is the exact 1D modulus of a wave along principal direction a relative to the
-    current length; in tension ``D_aa`` is larger and is taken to stay on the safe side.
+    current length; in tension ``D_aa`` is larger and is taken to stay on the safe side. The result
+    is clipped at 0 (a point that has lost stability in every direction, e.g. Saint Venant–Kirchhoff
+    in deep compression, carries no wave; :func:`~seatfem.materials.stability.check_strain_range`
+    reports such points).
     """
     m = [np.maximum(r.dtau[a][a], r.dtau[a][a] - r.tau[a]) for a in range(3)]
-    return np.maximum(np.maximum(m[0], m[1]), m[2])
+    return np.maximum(np.maximum(np.maximum(m[0], m[1]), m[2]), 0.0)
