@@ -1,7 +1,6 @@
 """Time integrators on spring–mass systems: the verification records, bad input, failures."""
 
 import math
-import warnings
 
 import numpy as np
 import pytest

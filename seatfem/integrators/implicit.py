@@ -24,7 +24,6 @@ import numpy as np
 import scipy.sparse as sp
 
 from seatfem.errors import InputError, NumericalFailure, check_range
-from seatfem.integrators.energy import EnergyBalance
 from seatfem.integrators.linear_solver import LinearSolver
 from seatfem.integrators.newton import newton
 from seatfem.integrators.solution import (OutputHook, ProgressHook, SolutionState,

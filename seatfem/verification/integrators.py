@@ -15,7 +15,6 @@ import warnings
 import numpy as np
 
 from seatfem.integrators.central_difference import CentralDifference
-from seatfem.integrators.mass_scaling import MassScaling
 from seatfem.integrators.newmark import HHT, Newmark
 from seatfem.integrators.solution import initial_state
 from seatfem.integrators.step_control import StepControl
