@@ -87,11 +87,13 @@ def central_difference_period() -> Record:
 
 
 def central_difference_energy() -> Record:
-    """Oscillator at Δt = T/50 for 20 periods: the energy balance drift stays below 0.1 %."""
+    """Oscillator at Δt = T/50 for 20 periods: with the scheme's kinetic energy
+    ``½ v^(n−½)·M v^(n+½)`` and trapezoidal works the balance of a linear system is exact, so
+    the drift is round-off (1e-9 allowed)."""
     period = 2.0 * math.pi
     _, _, end = history(oscillator(), CentralDifference(time_step=period / 50), 20 * period,
                         qdot0=[0.0, 1.0])
-    return Record("central_difference_energy_drift", end.energy.drift, 0.0, 1e-3,
+    return Record("central_difference_energy_drift", end.energy.drift, 0.0, 1e-9,
                   error=end.energy.drift,
                   note="|E_kin + W_int - E0| / E_max after 20 periods at dt = T/50")
 
