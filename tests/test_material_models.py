@@ -61,15 +61,25 @@ def test_calls_are_pure_and_state_keeps_leading_shape():
     assert all(np.array_equal(a, b) for a, b in zip(state.arms, before))
 
 
-def test_blockwise_evaluation_equals_one_block(monkeypatch):
-    m = saf6060()
+@pytest.mark.parametrize("material", [saf6060(), Viscoelastic(LinearElastic(2e4, 0.3, 60.0), [0.3, 0.2],
+                                                               [0.01, 0.1], k=[0.1, 0.0]), muscle_polynomial()],
+                         ids=lambda m: m.name)
+def test_blockwise_evaluation_equals_one_block(material, monkeypatch):
     F = plane_F(300, 4).reshape(-1, 1, 3, 3)
-    state = m.initial_state(F.shape[:2])
-    P_one, s_one = m.first_piola_kirchhoff(F, state, 1e-3)
+    F[5, 0] = np.eye(3) + 0.1 * np.arange(9).reshape(3, 3) / 9       # one general 3D point
+    state = material.initial_state(F.shape[:2])
+    one = material.first_piola_kirchhoff(F, state, 1e-3)
+    one_tangent = material.stress_and_tangent(F, state, 1e-3)
     monkeypatch.setattr(blocks, "BLOCK", 7)
-    P_blocks, s_blocks = m.first_piola_kirchhoff(F, state, 1e-3)
-    assert np.array_equal(P_one, P_blocks)
-    assert all(np.array_equal(a, b) for a, b in zip(s_one.arms, s_blocks.arms))
+    blocked = material.first_piola_kirchhoff(F, state, 1e-3)
+    blocked_tangent = material.stress_and_tangent(F, state, 1e-3)
+    # the batch with a 3D point takes the eigen route everywhere, the blocks only where needed:
+    # the two routes agree to round-off
+    assert np.allclose(one[0], blocked[0], rtol=0, atol=1e-12 * np.abs(one[0]).max())
+    assert np.allclose(one_tangent[1], blocked_tangent[1], rtol=0, atol=1e-12 * np.abs(one_tangent[1]).max())
+    if state is not None:
+        for a, b in zip(one[1].arms, blocked[1].arms):
+            assert np.allclose(a, b, rtol=0, atol=1e-12 * np.abs(a).max())
 
 
 def test_inverted_point_is_named_with_its_index(monkeypatch):
