@@ -62,8 +62,9 @@ class Hyperelastic(Material):
 
     # --- the Material interface --------------------------------------------------------------
     def response(self, kin, *, tangent: bool = False) -> PrincipalResponse:
-        """Principal response at the stretches of ``kin`` (only θ₁₂ for a plane-strain stress)."""
-        pairs = PAIRS if (tangent or not kin.plane) else PAIRS[:1]
+        """Principal response at the stretches of ``kin``; a stress alone needs θ₁₂ (plane strain)
+        or no θ at all (eigen route)."""
+        pairs = PAIRS if tangent else (PAIRS[:1] if kin.plane else ())
         return self.principal_response(kin.lam, kin.log_lam, kin.J, kin.log_J, pairs=pairs,
                                        tangent=tangent)
 
