@@ -56,3 +56,37 @@ def test_two_pass_contact_of_two_flat_faces_gives_the_single_pass_pressure():
     interior = np.arange(n + 2, 2 * n - 2)
     np.testing.assert_allclose(f[interior, 1], 1e6 * 1e-3 * 0.2, rtol=1e-9)
     assert abs(f[:, 1].sum()) < 1e-9
+
+
+def test_two_pass_contact_in_a_model_transmits_the_uniform_pressure():
+    """Two stacked deformable blocks (matching meshes) in two-pass contact, pressed at the top:
+    the contact pressure (sum of both passes) is uniform and equals the series-spring value."""
+    from seatfem.elements import Quad4
+    from seatfem.integrators.static import Static
+    from seatfem.materials import LinearElastic
+    from seatfem.mesh import CellBlock, Mesh, rectangle
+    from seatfem.model import Dirichlet, Model, Ramp
+    from seatfem.model.body import Body
+
+    E, nu, H, delta, penalty = 1e6, 0.3, 0.5, 1e-5, 1e8
+    lower = rectangle(1.0, H, 4, 2, part="lower")
+    upper = rectangle(1.0, H, 4, 2, origin=(0.0, H), part="upper")
+    o = lower.n_points
+    mesh = Mesh(np.vstack([lower.points, upper.points]),
+                [lower.blocks[0], CellBlock("quad4", upper.blocks[0].cells + o, "upper")])
+    contact = TwoPassContact(lower.side_sets["top"], upper.side_sets["bottom"] + o, mesh.points,
+                             1.0, penalty, 0.0)
+    material = LinearElastic(E, nu, 1000.0)
+    left = np.concatenate([lower.node_sets["left"], upper.node_sets["left"] + o])
+    model = Model(mesh, [Body(mesh, "lower", Quad4(), material),
+                         Body(mesh, "upper", Quad4(), material)], contacts=[contact],
+                  gravity=(0.0, 0.0), dirichlet=[
+                      Dirichlet(lower.node_sets["bottom"], 1), Dirichlet(left, 0),
+                      Dirichlet(upper.node_sets["top"] + o, 1, Ramp(0.0, 1.0, -delta))])
+    result = Static(model, steps=1, force_atol=1e-8).solve(1.0)
+    x = model.current_positions(result.q)
+    first, second = contact.report(x, result.state.contacts[0])
+    pressure = first.pressure + second.pressure        # both faces list nodes by increasing x
+    reference = delta / (2 * H / (E / (1 - nu ** 2)) + 1 / penalty)
+    np.testing.assert_allclose(pressure, reference, rtol=1e-4)
+    assert 0.0 < model.stable_time_step(result.q, result.state) < np.inf
