@@ -43,13 +43,27 @@ class SeatModel:
     it: RigidBody
     femur: RigidBody
     frequency_hz: float | None
+    dirichlet: tuple = ()
+
+    @property
+    def body_mass_kg(self) -> float:
+        """Mass of the body side: muscle tissue plus the two point masses, kg."""
+        muscle_mass = float(self.muscle_body.lumped_mass().sum())
+        return muscle_mass + self.scene.it_mass_kg + self.scene.femur_mass_kg
+
+    def variant(self, extra_dirichlet=(), loads=()) -> Model:
+        """The same scene with more conditions: a :class:`Model` that shares this one's bodies,
+        rigid bodies and contacts (so their states and dof numbering are interchangeable) and adds
+        ``extra_dirichlet`` (Dirichlet/RigidDirichlet, they win over the scene's) and ``loads``."""
+        return Model(self.mesh, self.model.bodies, rigid_bodies=self.model.rigid_bodies,
+                     contacts=self.model.contacts,
+                     dirichlet=list(self.dirichlet) + list(extra_dirichlet), loads=list(loads),
+                     gravity=tuple(self.model.gravity))
 
     @property
     def weight_N(self) -> float:
         """Total weight of the body side (muscle + point masses), N."""
-        g = self.scene.gravity_m_s2
-        muscle_mass = float(self.muscle_body.lumped_mass().sum())
-        return g * (muscle_mass + self.scene.it_mass_kg + self.scene.femur_mass_kg)
+        return self.scene.gravity_m_s2 * self.body_mass_kg
 
 
 def _element_for(mesh, part: str):
@@ -110,4 +124,4 @@ def build_seat_model(scene: PaperScene | None = None, cushion: Cushion | str = C
     model = Model(mesh, [cushion_body, muscle_body], rigid_bodies=[it, femur], contacts=[contact],
                   dirichlet=dirichlet, gravity=(0.0, -scene.gravity_m_s2))
     return SeatModel(scene, cushion, mesh, model, cushion_body, muscle_body, contact, it, femur,
-                     frequency_hz)
+                     frequency_hz, tuple(dirichlet))
