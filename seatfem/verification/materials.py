@@ -245,6 +245,21 @@ def instantaneous_shear_modulus_saf6060():
                   unit="Pa", note="tangent at F = I, dt = 0 vs μ0/(1 − Σg), Σg = 0.5")
 
 
+def hyperfoam_uniaxial_closed_form():
+    """With equal β_i = ν/(1 − 2ν) a hyperfoam in uniaxial stress has lateral stretch λ^(−ν) and
+    nominal stress ``T = Σ (2μ_i/α_i)(λ^α_i − λ^(−α_i ν))/λ`` (every term of τ₂ vanishes by itself).
+    Computed with the material-point driver (Newton on P₂₂ = P₃₃ = 0 with the tangent)."""
+    nu = 0.2
+    foam = Hyperfoam([4.81e3, 3.6e3], [19.8, 2.0], [nu / (1 - 2 * nu)] * 2, 60.0)
+    lam = np.array([0.2, 0.4, 0.7, 1.0, 1.3, 1.8])
+    h = driver.uniaxial(foam, lam)
+    T = sum(2 * m / a * (lam**a - lam ** (-a * nu)) / lam for m, a in zip(foam.mu, foam.alpha))
+    error = max(float(np.abs(h.F[:, 1, 1] - lam ** (-nu)).max()),
+                float((np.abs(h.P[:, 0, 0] - T) / np.maximum(np.abs(T), foam.shear_modulus)).max()))
+    return Record("hyperfoam_uniaxial_closed_form", error, 0.0, 1e-9, error=error,
+                  note="lateral stretch vs λ^(−ν) and nominal stress vs the closed form, λ = 0.2 … 1.8")
+
+
 # ---------------------------------------------------------------------------------------------
 # Prony viscoelasticity
 
@@ -380,6 +395,6 @@ def objectivity():
 
 PROBLEMS = [closed_form_stress_hyperfoam, closed_form_stress_polynomial, closed_form_stress_neohookean,
             closed_form_stress_hencky, closed_form_stress_svk, tangent_matches_finite_difference,
-            stress_is_energy_derivative, *SMALL_STRAIN_PROBLEMS, instantaneous_shear_modulus_saf6060,
+            stress_is_energy_derivative, hyperfoam_uniaxial_closed_form, *SMALL_STRAIN_PROBLEMS, instantaneous_shear_modulus_saf6060,
             prony_step_relaxation, prony_complex_modulus, prony_second_order_rate,
             muscle_drucker_planar_incompressible_limit, objectivity]
