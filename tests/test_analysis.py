@@ -117,9 +117,11 @@ def test_energy_components_of_a_foam_settle():
     parts = energy_components(result.final)
     assert parts["drift"] < 0.02 and parts["energy_growth"] < 2.0
     assert parts["hourglass_stored_J"] >= 0.0
-    assert parts["strain_and_viscous_J"] == pytest.approx(
+    assert parts["bulk_viscosity_dissipated_J"] > 0.0        # the foam moved: it dissipated
+    assert parts["strain_and_prony_J"] == pytest.approx(
         parts["internal_work_J"] - parts["hourglass_stored_J"] - parts["friction_dissipated_J"]
-        - parts["contact_damping_work_J"])
+        - parts["contact_damping_work_J"] - parts["bulk_viscosity_dissipated_J"]
+        - parts["viscous_hourglass_dissipated_J"])
     # gravity is constant: its work is exactly f_ext · (q − q0), with q0 = 0
     assert parts["external_work_J"] == pytest.approx(
         model.external_force(result.final.q, 0.2) @ result.final.q, rel=1e-9)

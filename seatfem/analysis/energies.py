@@ -6,10 +6,12 @@ everything the internal force dissipates. The model's history splits part of it 
 * the energy stored in the stiffness-form hourglass springs (each body's state);
 * the frictional work and the normal contact-damping work (each contact's state, accumulated
   per slave node);
-* the instantaneous powers of the viscous hourglass form and of the bulk viscosity.
+* the energy dissipated by the bulk viscosity and the viscous hourglass form, which the
+  integrators integrate from the powers the model reports (``<name>_dissipated_J``), and
+  those powers now.
 
-What is left, ``W_int − hourglass − friction − contact damping``, is the strain energy plus the
-viscoelastic (Prony) and bulk-viscosity dissipation.
+What is left, ``W_int − hourglass − friction − contact damping − bulk viscosity − viscous
+hourglass``, is the strain energy plus the viscoelastic (Prony) dissipation.
 """
 
 from __future__ import annotations
@@ -40,7 +42,9 @@ def energy_components(state: SolutionState) -> dict[str, float]:
                                              for c in contacts))
     out["contact_damping_work_J"] = float(sum(np.sum(getattr(c, "damping_work", 0.0))
                                               for c in contacts))
-    out["strain_and_viscous_J"] = (energy.internal_work - out["hourglass_stored_J"]
-                                   - out["friction_dissipated_J"] - out["contact_damping_work_J"])
+    dissipated = sum(value for _, value in energy.dissipated)
+    out["strain_and_prony_J"] = (energy.internal_work - out["hourglass_stored_J"]
+                                 - out["friction_dissipated_J"] - out["contact_damping_work_J"]
+                                 - dissipated)
     out["added_mass_kg"] = state.added_mass
     return out

@@ -16,7 +16,9 @@ The scheme is stable for ``Δt ≤ 2/ω_max``. The step is ``safety_factor`` tim
 stable-step estimate, re-estimated every ``reestimate_every`` increments, because the foam's
 wave speed changes as it deforms. Prescribed dofs take their prescribed values exactly each
 increment; their reactions ``r = M a + f_int − f_ext`` enter the energy balance, whose kinetic
-energy is the scheme's own ``½ v^(n−½)·M v^(n+½)`` (:func:`scheme_kinetic_energy`).
+energy is the scheme's own ``½ v^(n−½)·M v^(n+½)`` (:func:`scheme_kinetic_energy`). A system
+with the optional ``dissipated_power(state) -> {name: W}`` has those powers integrated into
+named dissipated energies (bulk viscosity, viscous hourglass control).
 
 The run stops with :class:`~seatfem.errors.NumericalFailure` (time, increment, dof/node) when
 the numbers turn NaN, when the energy balance drifts beyond ``max_energy_drift``, when the
@@ -35,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from seatfem.errors import InputError, NumericalFailure, check_range
-from seatfem.integrators.energy import EnergyBalance
+from seatfem.integrators.energy import EnergyBalance, add_dissipation
 from seatfem.integrators.mass_scaling import MassScaling
 from seatfem.integrators.solution import (OutputHook, ProgressHook, SolutionState,
                                           free_inverse_mass, next_output_time)
@@ -175,6 +177,10 @@ class CentralDifference:
         w_int, w_ext, w_reac = e0.internal_work, e0.external_work, e0.reaction_work
         e_init = e0.initial_kinetic + (kinetic - e0.kinetic)
         peak, lowest = max(e0.peak, kinetic), e0.lowest_internal_work
+        # optional: powers the system dissipates (bulk viscosity, viscous hourglass), W
+        power_of = getattr(system, "dissipated_power", None)
+        dissipated = dict(e0.dissipated)
+        power = power_of(state) if power_of is not None else None
 
         f_int, _ = system.internal_force(q, v, 0.0, state)
         f_ext = system.external_force(q, t)
@@ -189,7 +195,7 @@ class CentralDifference:
         def snapshot() -> SolutionState:
             energy = EnergyBalance(kinetic, w_int, w_ext, w_reac, e_init,
                                    max(peak, kinetic, abs(w_int), abs(w_ext), abs(w_reac)),
-                                   lowest)
+                                   lowest, tuple(dissipated.items()))
             return SolutionState(t, q.copy(), v.copy(), a.copy(), state, n, h, energy, added)
 
         while t < t_end:
@@ -228,6 +234,10 @@ class CentralDifference:
             kinetic = scheme_kinetic_energy(mass, v, a, h, work)
             if w_int < lowest:
                 lowest = w_int
+            if power is not None:
+                power_new = power_of(state_new)
+                add_dissipation(dissipated, power, power_new, h)
+                power = power_new
             f_int, f_ext, reaction, state = f_int_new, f_ext_new, reaction_new, state_new
             t, n = t_new, n + 1
             since_estimate += 1

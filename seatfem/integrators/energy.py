@@ -57,6 +57,9 @@ class EnergyBalance:
     lowest_internal_work : float
         The smallest ``W_int`` seen: ``−U(0)`` at best, so ``max(0, −lowest)`` is a lower bound
         of the strain energy the run started with.
+    dissipated : tuple of (str, float)
+        Parts of ``W_int`` that the system reports as dissipated powers (e.g. bulk viscosity),
+        integrated over time by the trapezoidal rule, J, by name.
     """
 
     kinetic: float = 0.0
@@ -66,6 +69,7 @@ class EnergyBalance:
     initial_kinetic: float = 0.0
     peak: float = 0.0
     lowest_internal_work: float = 0.0
+    dissipated: tuple = ()
 
     @classmethod
     def start(cls, kinetic: float) -> "EnergyBalance":
@@ -132,6 +136,16 @@ class EnergyBalance:
 
     def as_dict(self) -> dict[str, float]:
         """The energies and the drift with units in their names, for histories and JSON."""
-        return {"kinetic_J": self.kinetic, "internal_work_J": self.internal_work,
-                "external_work_J": self.external_work, "reaction_work_J": self.reaction_work,
-                "balance_residual_J": self.residual, "drift": self.drift}
+        out = {"kinetic_J": self.kinetic, "internal_work_J": self.internal_work,
+               "external_work_J": self.external_work, "reaction_work_J": self.reaction_work,
+               "balance_residual_J": self.residual, "drift": self.drift}
+        out.update({f"{name}_dissipated_J": value for name, value in self.dissipated})
+        return out
+
+
+def add_dissipation(dissipated: dict[str, float], power_old: dict[str, float],
+                    power_new: dict[str, float], dt: float) -> None:
+    """``E_k ← E_k + ½ (P_k^n + P_k^(n+1)) Δt`` for every named power (W) into ``dissipated``
+    (J), in place."""
+    for name, value in power_new.items():
+        dissipated[name] = dissipated.get(name, 0.0) + 0.5 * (power_old.get(name, 0.0) + value) * dt

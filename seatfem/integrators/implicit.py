@@ -18,12 +18,13 @@ values and never enter the solve; ``f_ext`` is sampled at the end of the increme
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import scipy.sparse as sp
 
 from seatfem.errors import InputError, NumericalFailure, check_range
+from seatfem.integrators.energy import add_dissipation
 from seatfem.integrators.linear_solver import LinearSolver
 from seatfem.integrators.newton import newton
 from seatfem.integrators.solution import (OutputHook, ProgressHook, SolutionState,
@@ -133,6 +134,11 @@ class ImplicitIntegrator:
         energy = start.energy.advance(dq, f_int_old, f_int, f_ext_old, f_ext,
                                       kinetic=0.5 * float(v_new @ (mass * v_new)),
                                       reaction_work_increment=0.5 * float(dq[bc.dofs] @ (r_old + r_new)))
+        power_of = getattr(system, "dissipated_power", None)
+        if power_of is not None:
+            dissipated = dict(energy.dissipated)
+            add_dissipation(dissipated, power_of(start.system_state), power_of(last["state"]), dt)
+            energy = replace(energy, dissipated=tuple(dissipated.items()))
         new = SolutionState(t_new, q_new, v_new, a_new, last["state"], start.increment + 1, dt,
                             energy)
         return new, (f_int, f_ext), result.iterations

@@ -244,6 +244,12 @@ class Model:
         mass[: self.dofs.n_node_dofs] = np.repeat(nodal[free], 2)
         return mass, float(nodal[free].sum() - self.nodal_mass[free].sum())
 
+    def dissipated_power(self, state) -> dict[str, float]:
+        """Power (W) dissipated in the call that made ``state`` by bulk viscosity and by the
+        viscous hourglass form, summed over the bodies; the integrators integrate it."""
+        return {"bulk_viscosity": float(sum(s.bulk_viscosity_power for s in state.bodies)),
+                "viscous_hourglass": float(sum(s.hourglass_power for s in state.bodies))}
+
     # -- reporting ----------------------------------------------------------------------
     def describe_dof(self, dof: int) -> str:
         """Human-readable name of generalised dof ``dof`` (for error messages)."""
