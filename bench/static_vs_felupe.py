@@ -9,6 +9,10 @@ by Newton's method to a relative residual of 1e-8 (seatfem: force norm relative 
 reaction scale; FElupe: its default, the free-dof residual norm over the reaction norm below
 √eps ≈ 1.5e-8).
 
+BLAS runs single-threaded (``OPENBLAS_NUM_THREADS=1`` unless already set), for both codes in
+the same process: on a small shared machine OpenBLAS worker threads spin on busy cores and made a
+13k-dof sparse factorization up to three times slower and a dot product twenty times slower.
+
 Printed: both wall times (median of the repeats, in one run), their ratio, the top reaction
 force of each code after every step and their largest relative difference; the last line is
 one JSON object. FElupe (with its ``tensortrax`` autodiff backend) is needed only here.
@@ -18,18 +22,22 @@ Run: ``python bench/static_vs_felupe.py [--repeats 3] [--meshes 100x16,200x32]``
 
 from __future__ import annotations
 
-import argparse
-import json
-import time
+import os
 
-import numpy as np
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")   # before numpy loads; see the notes above
 
-from seatfem.elements import Quad4
-from seatfem.integrators.static import Static
-from seatfem.materials.hyperfoam import Hyperfoam
-from seatfem.mesh import rectangle
-from seatfem.model import Dirichlet, Model, Ramp
-from seatfem.model.body import Body
+import argparse  # noqa: E402
+import json  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from seatfem.elements import Quad4  # noqa: E402
+from seatfem.integrators.static import Static  # noqa: E402
+from seatfem.materials.hyperfoam import Hyperfoam  # noqa: E402
+from seatfem.mesh import rectangle  # noqa: E402
+from seatfem.model import Dirichlet, Model, Ramp  # noqa: E402
+from seatfem.model.body import Body  # noqa: E402
 
 WIDTH, HEIGHT, STRAIN, STEPS = 0.5, 0.08, 0.4, 10
 MU, ALPHA, BETA = (4.81e3, 3.6e3), (19.8, 19.8), (0.0145, 0.0065)

@@ -224,11 +224,13 @@ class Body:
         v_t = None if v is None else gather(v, self._cells_t)
         P, A, mat_state = self.material.stress_and_tangent(F, state.material, dt)
         fe, Ce, trial = self._forces(u_t, v_t, F, Ft, J, P, mat_state, with_damping=True)
-        if self._operator is None:
-            self._operator = gradient_operator(self.gradients)
-        B = self._operator
+        if self._operator is None:            # B and Bᵀ with (q, m) merged: (n_el, 4 n_qp, 2 n_en)
+            B = gradient_operator(self.gradients)
+            self._operator = (B, np.ascontiguousarray(np.swapaxes(
+                B.reshape(self.n_elements, -1, B.shape[-1]), 1, 2)))
+        B, Bt = self._operator
         A4 = A[..., :2, :2, :2, :2].reshape(A.shape[:-4] + (4, 4)) * self.volumes[..., None, None]
-        Ke = np.einsum("eqmi,eqmj->eij", B, A4 @ B)                        # Σ_q dV Bᵀ A B
+        Ke = Bt @ (A4 @ B).reshape(Bt.shape[0], -1, Bt.shape[1])            # Σ_q dV Bᵀ A B
         if self.hourglass is not None and self.hourglass.form == "stiffness":
             Ke = Ke + self.hourglass.matrix()
         C = None if Ce is None else self.scatter.matrix(Ce)
