@@ -201,8 +201,13 @@ def main() -> None:
     n = np.array([r["n_elements"] for r in rows], dtype=float)
     t = np.array([r["s_per_increment"] for r in rows])
     exponent = float(np.polyfit(np.log(n), np.log(t), 1)[0]) if len(rows) > 1 else float("nan")
-    print(f"growth exponent (time per increment ~ n^k): k = {exponent:.3f}")
-    summary = {"growth_exponent": exponent}
+    large = n >= 10000
+    exponent_large = (float(np.polyfit(np.log(n[large]), np.log(t[large]), 1)[0])
+                      if large.sum() > 1 else float("nan"))
+    print(f"growth exponent (time per increment ~ n^k): k = {exponent:.3f} over all sizes, "
+          f"{exponent_large:.3f} from 10k elements up (the fixed per-call cost of small models "
+          "pulls the first below 1)")
+    summary = {"growth_exponent": exponent, "growth_exponent_from_10k": exponent_large}
     for r in rows:
         tag = f"n{r['n_elements']}"
         summary.update({f"{key}_{tag}": value for key, value in r.items() if key != "n_elements"})
