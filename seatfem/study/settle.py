@@ -208,3 +208,48 @@ def settle_quasi_static(seat, *, lowering_speed: float = 0.5, hold_tolerance: fl
                         increments=sum(s.increments for s in stages),
                         iterations=sum(s.iterations for s in stages), lowering_depth_m=depth,
                         stages=stages)
+
+
+def settle_explicit(seat, *, duration: float | None = None, mass_scaling_step: float | None = None,
+                    output_interval: float | None = None, on_output=None,
+                    quiet: bool = True) -> SettledState:
+    """The dynamic reference: drop through the gap and integrate with central differences.
+
+    Parameters
+    ----------
+    seat : SeatModel
+    duration : float, optional
+        Simulated time in s (default ``scene.settle_time_s``).
+    mass_scaling_step : float, optional
+        Target stable step in s for (variable) mass scaling; None: no scaling.
+    output_interval, on_output
+        ``on_output(state)`` every ``output_interval`` s of simulated time (the sensors' history).
+    quiet : bool
+        No progress bar.
+    """
+    from seatfem.analysis import Analysis, Step
+    from seatfem.integrators.central_difference import CentralDifference
+    from seatfem.integrators.mass_scaling import MassScaling
+
+    duration = seat.scene.settle_time_s if duration is None else check_range(
+        "duration", duration, 0.0, low_open=True)
+    scaling = None if mass_scaling_step is None else MassScaling(mass_scaling_step, variable=True)
+    hook = None if on_output is None else (lambda step, state: on_output(state))
+    start = clock.perf_counter()
+    result = Analysis(seat.model, [Step("settle", duration, CentralDifference(mass_scaling=scaling),
+                                        output_interval=output_interval)],
+                      on_output=hook, quiet=quiet).run()
+    final = result.final
+    return SettledState(solution=final, method="explicit", wall_s=clock.perf_counter() - start,
+                        increments=final.increment)
+
+
+def settle(seat, method: str = "quasi-static", *, progress=None, **options) -> SettledState:
+    """Settle ``seat`` by ``method`` (``"quasi-static"`` or ``"explicit"``); ``options`` go to
+    :func:`settle_quasi_static` or :func:`settle_explicit`. ``progress(stage, t, message)``
+    follows the quasi-static stages (the explicit run shows a progress bar unless ``quiet``)."""
+    if method == "quasi-static":
+        return settle_quasi_static(seat, progress=progress, **options)
+    if method == "explicit":
+        return settle_explicit(seat, **options)
+    raise InputError(f"method = {method!r} is not allowed: must be one of {', '.join(METHODS)}")
