@@ -17,7 +17,10 @@ Printed: both wall times (median of the repeats, in one run), their ratio, the t
 force of each code after every step and their largest relative difference; the last line is
 one JSON object. FElupe (with its ``tensortrax`` autodiff backend) is needed only here.
 
-Run: ``python bench/static_vs_felupe.py [--repeats 3] [--meshes 100x16,200x32]``
+The runs take turns (seatfem, FElupe, seatfem, ...) and each time is the median of its turns.
+``--force-only`` adds a seatfem run without Newton's energy test, to show what that test costs.
+
+Run: ``python bench/static_vs_felupe.py [--repeats 3] [--meshes 100x16,200x32] [--force-only]``
 """
 
 from __future__ import annotations
@@ -43,7 +46,7 @@ WIDTH, HEIGHT, STRAIN, STEPS = 0.5, 0.08, 0.4, 10
 MU, ALPHA, BETA = (4.81e3, 3.6e3), (19.8, 19.8), (0.0145, 0.0065)
 
 
-def seatfem_block(nx: int, ny: int) -> np.ndarray:
+def seatfem_block(nx: int, ny: int, energy_tol: float = 1e-12) -> np.ndarray:
     """Top reaction force (N, per m depth, compression negative) after each step: (STEPS,)."""
     mesh = rectangle(WIDTH, HEIGHT, nx, ny, cell_type="quad4")
     foam = Hyperfoam(mu=MU, alpha=ALPHA, beta=BETA, density=60.0)
@@ -55,7 +58,7 @@ def seatfem_block(nx: int, ny: int) -> np.ndarray:
         Dirichlet(top, 1, Ramp(0.0, 1.0, -STRAIN * HEIGHT))])
     top_dofs = 2 * np.searchsorted(model.dofs.free_nodes, top) + 1
     forces = []
-    Static(model, STEPS, force_tol=1e-8).solve(
+    Static(model, STEPS, force_tol=1e-8, energy_tol=energy_tol).solve(
         1.0, on_increment=lambda t, q, s, r: forces.append(r[top_dofs].sum()))
     return np.array(forces)
 
@@ -85,27 +88,36 @@ def felupe_block(nx: int, ny: int) -> np.ndarray:
     return np.array(forces)
 
 
-def timed(fun, *args, repeats: int):
-    """Median wall time (s) over ``repeats`` calls and the result of the last one."""
-    times = []
+def interleaved(runs: dict, repeats: int) -> dict:
+    """Median wall time (s) and last result of each ``name: callable``, the calls taking turns
+    (a, b, a, b, ...) so that a change of machine load hits all of them alike."""
+    times = {name: [] for name in runs}
+    results = {}
     for _ in range(repeats):
-        start = time.perf_counter()
-        out = fun(*args)
-        times.append(time.perf_counter() - start)
-    return float(np.median(times)), out
+        for name, run in runs.items():
+            start = time.perf_counter()
+            results[name] = run()
+            times[name].append(time.perf_counter() - start)
+    return {name: (float(np.median(t)), results[name]) for name, t in times.items()}
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--meshes", default="100x16,200x32")
+    parser.add_argument("--force-only", action="store_true",
+                        help="also time seatfem with Newton's energy test switched off")
     args = parser.parse_args()
     figures = {}
     for spec in args.meshes.split(","):
         nx, ny = (int(n) for n in spec.split("x"))
         felupe_block(4, 2), seatfem_block(4, 2)                     # warm-up (imports, caches)
-        t_seat, f_seat = timed(seatfem_block, nx, ny, repeats=args.repeats)
-        t_fe, f_fe = timed(felupe_block, nx, ny, repeats=args.repeats)
+        runs = {"seatfem": lambda: seatfem_block(nx, ny),
+                "felupe": lambda: felupe_block(nx, ny)}
+        if args.force_only:
+            runs["seatfem_force_only"] = lambda: seatfem_block(nx, ny, energy_tol=np.inf)
+        timing = interleaved(runs, args.repeats)
+        (t_seat, f_seat), (t_fe, f_fe) = timing["seatfem"], timing["felupe"]
         rel = float(np.max(np.abs(f_seat - f_fe) / np.abs(f_fe)))
         print(f"mesh {spec} Quad4 ({nx * ny} elements), {STEPS} steps to {STRAIN:.0%} compression")
         print(f"  seatfem {t_seat:8.3f} s   FElupe {t_fe:8.3f} s   FElupe/seatfem = "
@@ -117,6 +129,13 @@ def main() -> None:
         figures[f"{spec}_speedup"] = t_fe / t_seat
         figures[f"{spec}_reaction_N"] = float(f_seat[-1])
         figures[f"{spec}_reaction_rel_diff"] = rel
+        if args.force_only:
+            t_force, f_force = timing["seatfem_force_only"]
+            rel_force = float(np.max(np.abs(f_force - f_fe) / np.abs(f_fe)))
+            print(f"  seatfem with the force test only (energy_tol = inf): {t_force:.3f} s, "
+                  f"FElupe/seatfem = {t_fe / t_force:5.2f}, reaction difference {rel_force:.2e}")
+            figures[f"{spec}_seatfem_force_only_s"] = t_force
+            figures[f"{spec}_speedup_force_only"] = t_fe / t_force
     print(json.dumps(figures))
 
 
