@@ -9,8 +9,10 @@ Each figure is the median of several repeats, wall time (``time.perf_counter``) 
 Run: ``python bench/material_throughput.py [--points 50000] [--repeats 7] [--tuned-malloc]``
 
 ``--tuned-malloc`` raises glibc's mmap and trim thresholds (``mallopt``) before anything is
-timed, so that large numpy temporaries reuse memory instead of fresh pages; on a small VM this
-alone makes the stress call about 2× faster. The figures say which setting produced them.
+timed, so that large numpy arrays reuse memory instead of fresh pages. With the default
+allocator a 50 000-point stress call of a Prony material touches ~1800 fresh pages (its outputs),
+which on a small VM costs about as much as the arithmetic; the bench counts these page faults
+(deterministic, unlike times) and says which setting produced the figures.
 """
 
 from __future__ import annotations
@@ -19,6 +21,7 @@ import argparse
 import ctypes
 import json
 import os
+import resource
 import time
 
 import numpy as np
@@ -52,6 +55,15 @@ def timings(call, repeats: int) -> tuple[float, float]:
     return float(np.median(wall)), float(np.median(cpu))
 
 
+def page_faults(call, repeats: int = 3) -> float:
+    """Minor page faults per ``call()`` (fresh memory pages touched): deterministic, unlike times."""
+    call()
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+    for _ in range(repeats):
+        call()
+    return (resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before) / repeats
+
+
 def tune_malloc() -> None:
     """Keep freed large blocks in the heap: M_MMAP_THRESHOLD = 1 GiB, M_TRIM_THRESHOLD = 2 GiB."""
     libc = ctypes.CDLL("libc.so.6")
@@ -80,12 +92,14 @@ def main() -> dict:
                      "tangent": lambda: material.stress_and_tangent(F, state, 1e-5),
                      "wave_modulus": lambda: material.dilatational_modulus(F, state)}
             line = f"{name:18s} {kind:5s}"
+            faults = page_faults(calls["stress"])     # first: before the tangent's big arrays grow the heap
             for what, call in calls.items():
                 wall, cpu = timings(call, args.repeats if what != "tangent" else max(3, args.repeats // 2))
                 figures[f"{name}_{kind}_{what}_us_per_point"] = round(wall / n * 1e6, 4)
                 figures[f"{name}_{kind}_{what}_cpu_us_per_point"] = round(cpu / n * 1e6, 4)
                 line += f"  {what} {wall / n * 1e6:6.3f} (cpu {cpu / n * 1e6:6.3f})"
-            print(line + "  µs/pt")
+            figures[f"{name}_{kind}_stress_page_faults_per_call"] = faults
+            print(line + f"  µs/pt; stress page faults/call {faults:.0f}")
     # the acceptance figure: 1e5 plane-strain points of hyperfoam stress + tangent
     F = deformation_gradients(100_000, True)
     foam = saf6060_foam()

@@ -1,9 +1,11 @@
 """Evaluate a material kernel over blocks of points.
 
 Large batches are cut into blocks of :data:`BLOCK` points. Each block's temporaries (a few
-dozen arrays of ``BLOCK`` floats) then stay in cache and are recycled by the allocator instead
-of being fresh memory pages on every call, which makes the stress call 2–3× faster for the
-10⁴–10⁵ points of a cushion mesh (measured in ``bench/material_throughput.py``).
+dozen arrays of ``BLOCK`` floats, or ``BLOCK × 6`` for symmetric tensors) then stay in cache and
+are recycled by the allocator instead of being fresh memory pages on every call, which makes
+the stress call 2–3× faster for the 10⁴–10⁵ points of a cushion mesh. After the first block the
+kernels write straight into the full outputs. ``bench/material_throughput.py`` reports the
+time and the page faults per call.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ from seatfem.errors import NumericalFailure
 from seatfem.materials.kinematics import inverted_point
 
 #: points per block
-BLOCK = 8192
+BLOCK = 4096
 
 
 def _map_field(value, function):
