@@ -9,17 +9,21 @@ Two methods, one result type (:class:`SettledState`, which starts the vibration 
    ``lowering_speed`` through the gap into the cushion. The held body is constrained, so the
    solve is never singular, and a displacement-driven foam never snaps. After each lowering
    increment the support force the holds carry, ``S = Σ (f_int − f_ext)_holds``, tells how much
-   of the weight the cushion has not yet taken; the next increment aims at ``S = 0`` by a secant
-   on ``S(d)`` (clamped between ``min_lowering`` and ``max_lowering``), and lowering stops when
-   ``|S| ≤ hold_tolerance · W``.
+   of the weight the cushion has not yet taken; the next increment aims at
+   ``S = ½ hold_tolerance · W`` by a secant on ``S(d)`` (clamped between ``min_lowering`` and
+   ``max_lowering``), and lowering stops when ``S ≤ hold_tolerance · W``. The holds only move
+   down, and aiming a little short of ``S = 0`` lets the release press the body further in.
 2. **release**: the holds are replaced by the forces they carried, ramped linearly to zero over
    ``release_time``: the body sinks by the small remainder under force control.
 3. **sit**: nothing held, gravity on, up to ``scene.settle_time_s`` in a few large increments.
    Every Newton evaluation advances the viscoelastic internal variables by the increment's
    ``Δt``; the recursive Prony update is exact for a stress linear over the increment, so large
-   increments relax the Prony terms correctly (each keeps a fraction ``≈ e^(−t/τ_i)`` of its
-   stress; after 15 s with τ ≤ 0.8 s that is below 1e-8). The end state is an equilibrium,
-   ``q̇ = 0``: kinetic energy zero by construction.
+   increments relax the Prony terms correctly. Under the body's constant weight the tissue
+   *creeps*, and creep decays with the retardation time ``τ/(1 − g)`` (standard linear solid),
+   not with ``τ``: 1.6 s for the muscle (``g = 0.5, τ = 0.8 s``), so after 15 s the arm
+   stresses are ``≈ e^(−15/1.6) ≈ 1e-4`` of the long-term stress (:func:`prony_fraction`
+   measures it). The end state is an equilibrium, ``q̇ = 0``: kinetic energy zero by
+   construction.
 
 Friction makes the settled state path dependent; this path (vertical lowering at a steady
 speed) is the quasi-static limit of the physical fall, without the bounces of a dynamic drop.
@@ -122,9 +126,27 @@ def _at_rest(model, t, q, state) -> SolutionState:
                          energy=EnergyBalance.start(0.0))
 
 
+def prony_fraction(seat, system_state) -> float:
+    """How far the viscoelastic arms are from relaxed: ``max ‖Σ_i Q_i‖ / max ‖S_∞‖`` over every
+    material point of both bodies, with ``Q_i`` the Maxwell-arm stresses (Voigt, ``(n_el, n_qp,
+    6)``) and ``S_∞ = (1 − Σ g_i) S₀`` the long-term stress. 0 at the long-term equilibrium;
+    0 for bodies without a Prony series."""
+    worst = 0.0
+    for body, state in zip(seat.model.bodies, system_state.bodies):
+        material = getattr(state, "material", None)
+        arms = getattr(material, "arms", None)
+        if not arms:
+            continue
+        long_term = (1.0 - float(np.sum(body.material.g))) * material.instantaneous
+        scale = float(np.max(np.linalg.norm(long_term, axis=-1)))
+        if scale > 0.0:
+            worst = max(worst, float(np.max(np.linalg.norm(sum(arms), axis=-1))) / scale)
+    return worst
+
+
 def settle_quasi_static(seat, *, lowering_speed: float = 0.5, hold_tolerance: float = 0.02,
                         min_lowering: float = 2e-4, max_lowering: float = 4e-3,
-                        release_time: float = 0.05, sit_steps: int = 6,
+                        release_time: float = 0.05, sit_steps: int = 12,
                         progress=None) -> SettledState:
     """Hold, lower, release and sit (see the module docstring); returns the settled state.
 
@@ -166,13 +188,13 @@ def settle_quasi_static(seat, *, lowering_speed: float = 0.5, hold_tolerance: fl
     q, state, reactions = _static_segment(held, 0.0, depth / lowering_speed, np.zeros(model.n_dof),
                                           model.initial_state(), 2, log, "lower")
     support = float(reactions[holds].sum())
-    previous = None
+    previous, target = None, 0.5 * hold_tolerance * weight
     while support > hold_tolerance * weight:
         if previous is None or previous[1] - support <= 0.0:
             step = max_lowering
         else:
             slope = (previous[1] - support) / (depth - previous[0])     # N/m, > 0
-            step = float(np.clip(support / slope, min_lowering, max_lowering))
+            step = float(np.clip((support - target) / slope, min_lowering, max_lowering))
         if depth + step >= depth_max:
             raise NumericalFailure(f"lowering reached {depth_max:.3g} m and the cushion still "
                                    f"carries only {weight - support:.4g} N of {weight:.4g} N",
