@@ -82,6 +82,15 @@ def main() -> dict:
     materials = {"saf6060": saf6060(), "saf6060_no_prony": saf6060_foam(), "elastic15000": elastic15000(),
                  "elastic20000": elastic20000(), "muscle": muscle(), "muscle_no_prony": muscle_polynomial()}
     figures = {"points": args.points, "tuned_malloc": bool(args.tuned_malloc)}
+    # cold allocator: the first calls of a process touch fresh pages for their outputs
+    F = deformation_gradients(args.points, True)
+    first = materials["saf6060"]
+    first_state = first.initial_state(F.shape[:2])
+    cold_faults = page_faults(lambda: first.first_piola_kirchhoff(F, first_state, 1e-5))
+    figures["saf6060_plane_stress_cold_page_faults_per_call"] = cold_faults
+    first.stress_and_tangent(F, first_state, 1e-5)   # its large arrays grow the heap: steady state below
+    print(f"cold allocator: saf6060 plane stress touches {cold_faults:.0f} fresh pages per call "
+          f"({args.points} points); the figures below are for a warm heap")
     for plane in (True, False):
         F = deformation_gradients(args.points, plane)
         n = F.shape[0] * F.shape[1]
@@ -92,7 +101,7 @@ def main() -> dict:
                      "tangent": lambda: material.stress_and_tangent(F, state, 1e-5),
                      "wave_modulus": lambda: material.dilatational_modulus(F, state)}
             line = f"{name:18s} {kind:5s}"
-            faults = page_faults(calls["stress"])     # first: before the tangent's big arrays grow the heap
+            faults = page_faults(calls["stress"])
             for what, call in calls.items():
                 wall, cpu = timings(call, args.repeats if what != "tangent" else max(3, args.repeats // 2))
                 figures[f"{name}_{kind}_{what}_us_per_point"] = round(wall / n * 1e6, 4)
