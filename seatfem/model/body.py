@@ -8,7 +8,9 @@ a mesh simply add. Per element ``e`` and quadrature point ``q`` (see :mod:`.kine
     K_(ai)(bk) = Σ_q ∇₀N_aJ A_iJkL ∇₀N_bL dV,  A = ∂P/∂F   (material + geometric stiffness)
 
 plus, for ``Quad4R``, the hourglass forces of :mod:`.hourglass`, and, when the body moves, the
-bulk viscosity of :mod:`.bulk_viscosity`. Nodal sums go through a precomputed :class:`Scatter`.
+bulk viscosity of :mod:`.bulk_viscosity`. Nodal sums go through a precomputed :class:`Scatter`;
+the force path keeps its arrays component-major, element index last (see :mod:`.element_kernels`),
+while the tangent is one batched product ``K_e = Σ_q dV Bᵀ A B``.
 The lumped mass is HRZ (diagonal of the consistent mass, scaled per element to its mass
 ``ρ A_e t``), so it sums to ``ρ · A · thickness`` and stays positive for quadratic elements.
 """
