@@ -164,3 +164,21 @@ def test_an_inverted_element_stops_the_run_with_time_step_and_element():
     error = failure.value
     assert error.element == 7 and error.step > 0 and 0.9 < error.time < 1.1  # 1 − cos t = 0.5
     assert "inverted element" in str(error) and "element 7" in str(error)
+
+
+def test_mass_scaling_keeps_a_contact_like_reduction_of_the_step():
+    """A system whose estimate is half its smallest element step (as a stiff contact penalty
+    makes it): the scaled step keeps that factor."""
+
+    class Penalised(SpringChain):
+        def stable_time_step(self, q, state):
+            return 0.5 * float(self.element_time_steps(q, state).min())
+
+    system = Penalised(stiffness=np.full(10, 1e4), element_mass=np.full(10, 0.01), fixed=[0],
+                       load=lambda t: np.r_[np.zeros(10), 1.0])
+    target = 2.0 * float(system.element_time_steps(None, None).min())
+    steps = []
+    CentralDifference(mass_scaling=MassScaling(target)).advance(
+        system, initial_state(system), 20 * target, on_output=lambda s: steps.append(s.time_step),
+        output_interval=1e-12)
+    assert steps[1] == pytest.approx(0.9 * 0.5 * target, rel=1e-12)

@@ -136,7 +136,10 @@ class CentralDifference:
         if factors is None or scaling.variable:
             factors = scaling.factors(steps)
             mass, added = system.scaled_mass(factors)
-        return mass, scaling.scaled_step(steps, factors), added, factors
+        # what lowers the system's step below its elements' (the contact penalty) is kept, as a
+        # ratio: conservative, since the scaled masses soften the contact frequency too
+        reduction = min(1.0, float(system.stable_time_step(q, state)) / float(steps.min()))
+        return mass, reduction * scaling.scaled_step(steps, factors), added, factors
 
     def _step_size(self, stable: float, first: bool) -> float:
         if self.time_step is None:

@@ -11,8 +11,8 @@ added inertia, which the run reports; the kinetic energy of the run is that of t
 
 *Fixed* scaling computes the factors once, at the start of the step; *variable* scaling
 recomputes them each time the stable step is re-estimated (the foam's elements shrink as it
-compresses). Only element steps are scaled: a contact penalty that limits the step more than the
-elements do still limits it.
+compresses). Only element steps are scaled: where the system's own estimate is lower than its
+smallest element step (a contact penalty), the integrator keeps that ratio on the scaled step.
 """
 
 from __future__ import annotations
