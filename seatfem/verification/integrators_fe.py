@@ -2,7 +2,10 @@
 
 * a plane wave in a laterally held strip travels at ``c_d = √((λ + 2μ)/ρ)``;
 * the stable-step estimate is conservative but within a factor 2 of ``2/ω_max`` from the
-  eigenvalues of ``M⁻¹K``, for Tri3 and Quad4R meshes, regular and distorted;
+  eigenvalues of ``M⁻¹K``, for Tri3 and Quad4R meshes, regular and distorted (interior nodes
+  moved at random by up to ±20 % of the cell size; the element-by-element estimate grows more
+  conservative with distortion, and at ±25–30 % some meshes fall just below half of
+  ``2/ω_max``: ratios 0.41–0.60 for Tri3 and 0.50–0.65 for Quad4R over four random meshes);
 * central difference on a small mesh is neutrally stable at ``0.98 · 2/ω_max`` and grows by the
   closed-form root at ``1.02 · 2/ω_max``;
 * explicit and implicit runs of a slowly loaded strip end at its static solution;
