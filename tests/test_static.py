@@ -77,3 +77,14 @@ def test_empty_dirichlet_set_and_bad_steps():
         Static(model, 0)
     with pytest.raises(InputError, match="cutback"):
         Static(model, 2, cutback=1.5)
+
+
+def test_static_works_on_any_mechanical_system():
+    from seatfem.verification.spring_chain import SpringChain
+    k = np.array([100.0, 200.0, 400.0])
+    chain = SpringChain(stiffness=k, fixed=[0], load=lambda t: np.array([0.0, 0.0, 0.0, 6.0 * t]))
+    result = Static(chain, 3).solve(1.0)
+    # springs in series carry the same force 6 N: q_i = Σ_(e < i) 6 / k_e
+    np.testing.assert_allclose(result.q, np.concatenate([[0.0], np.cumsum(6.0 / k)]), rtol=1e-12)
+    assert result.reactions[0] == pytest.approx(-6.0, rel=1e-12)    # the wall pulls back
+    assert all(i.iterations == 0 for i in result.accepted)   # the linear predictor is exact

@@ -8,10 +8,13 @@ Convergence (both must hold at iterate ``k``; defaults in brackets)
 
 * force:  ``‖r_k‖₂ ≤ force_tol · R``  [1e-8], with ``R = max(reference_force, ‖r_0‖₂)``, or
   ``‖r_k‖₂ ≤ force_atol`` [0] outright;
-* energy: ``|Δx_(k−1) · r_k| ≤ energy_tol · |Δx_0 · r_0|``  [1e-12] — the work the remaining
-  out-of-balance force does over the last correction. With quadratic convergence it is met
-  together with the force test; it guards against a small residual on a soft mode whose
-  displacement is still wrong.
+* energy: ``|Δx_(k−1) · r_k| ≤ energy_tol · E``  [1e-12], with
+  ``E = max(|Δx_0 · r_0|, reference_force · ‖Δx_0‖)`` — the work the remaining out-of-balance
+  force does over the last correction, relative to the work of the first one. It guards against
+  a small residual on a soft mode whose displacement is still wrong, and needs one correction.
+
+A start that already passes the force test against a given ``reference_force`` is accepted
+with no correction (the caller's predictor was exact).
 
 Line search (Crisfield's energy form): along ``Δx`` let ``g(η) = Δx · r(x + η Δx)``; ``g(0) < 0``
 when ``J`` is positive definite. A step is accepted when ``|g(η)| ≤ line_search_tol · |g(0)|``
@@ -152,6 +155,9 @@ def newton(fun: Residual, x0: np.ndarray, *, solver: LinearSolver | None = None,
         if norm <= force_atol or norm == 0.0:
             result.converged, result.reason = True, "force norm below force_atol"
             return result
+        if k == 0 and force_ok and reference_force > 0.0:
+            result.converged, result.reason = True, "start already balanced to force_tol"
+            return result
         if k > 0 and force_ok and abs(float(dx_applied @ r)) <= energy_tol * energy0:
             result.converged, result.reason = True, "force and energy norms below tolerance"
             return result
@@ -160,9 +166,9 @@ def newton(fun: Residual, x0: np.ndarray, *, solver: LinearSolver | None = None,
         dx = solver.solve(J, -r)
         energy = abs(float(dx @ r))
         result.energy_norms.append(energy)
-        energy0 = energy if energy0 is None else energy0
-        if energy0 == 0.0:
-            energy0 = np.finfo(float).tiny
+        if energy0 is None:
+            energy0 = max(energy, reference_force * float(np.linalg.norm(dx)),
+                          np.finfo(float).tiny)
         try:
             first = fun(x + dx)
         except NumericalFailure:

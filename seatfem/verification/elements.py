@@ -199,12 +199,12 @@ def newton_quadratic_convergence() -> Record:
     """Fitted order p of ‖r_(k+1)‖ ≈ C ‖r_k‖^p over the last Newton iterations (theory 2)."""
     _, model, _ = foam_block_model(20, 4, 0.3)
     result = Static(model, 1, force_tol=1e-13).solve(1.0)
-    r = np.array(result.increments[-1].residual_norms)
-    r = r[r > 1e-12 * r[0]]                          # above the round-off floor
+    history = np.array(result.increments[-1].residual_norms)
+    r = history[history > 1e-12 * history[0]]        # above the round-off floor
     orders = np.log(r[2:] / r[1:-1]) / np.log(r[1:-1] / r[:-2])
     return Record("newton_quadratic_convergence", orders[-1], 2.0, 0.3, error=abs(orders[-1] - 2),
                   note=f"one step to 30 % compression of a SAF 6060 block; residual norms "
-                       f"{', '.join(f'{x:.1e}' for x in r)}")
+                       f"{', '.join(f'{x:.1e}' for x in history)} (order fitted above 1e-12 r_0)")
 
 
 PROBLEMS = [patch_test_tri3, patch_test_tri6, patch_test_quad4, patch_test_quad4r,
