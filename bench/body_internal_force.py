@@ -19,7 +19,7 @@ import numpy as np
 from seatfem.elements import Quad4R
 from seatfem.mesh import rectangle
 from seatfem.model.body import Body
-from seatfem.verification.elements import saf6060_elastic
+from seatfem.materials import saf6060_foam
 
 
 def median_time(fun, repeats: int) -> float:
@@ -47,8 +47,8 @@ def main() -> None:
         u = np.column_stack([0.1 * mesh.points[:, 0], -0.3 * mesh.points[:, 1]])
         u += 0.02 * h * rng.standard_normal(u.shape)
         v = 0.01 * rng.standard_normal(u.shape)
-        with_bv = Body(mesh, "block", Quad4R(), saf6060_elastic())
-        without = Body(mesh, "block", Quad4R(), saf6060_elastic(), bulk_viscosity=None)
+        with_bv = Body(mesh, "block", Quad4R(), saf6060_foam())
+        without = Body(mesh, "block", Quad4R(), saf6060_foam(), bulk_viscosity=None)
         state = with_bv.initial_state()
         F = with_bv.deformation_gradient(u)
         t_on = median_time(lambda: with_bv.internal_force(u, v, 1e-5, state), args.repeats)

@@ -37,20 +37,19 @@ import numpy as np  # noqa: E402
 
 from seatfem.elements import Quad4  # noqa: E402
 from seatfem.integrators.static import Static  # noqa: E402
-from seatfem.materials.hyperfoam import Hyperfoam  # noqa: E402
+from seatfem.materials import saf6060_foam  # noqa: E402
 from seatfem.mesh import rectangle  # noqa: E402
 from seatfem.model import Dirichlet, Model, Ramp  # noqa: E402
 from seatfem.model.body import Body  # noqa: E402
 
 WIDTH, HEIGHT, STRAIN, STEPS = 0.5, 0.08, 0.4, 10
-MU, ALPHA, BETA = (4.81e3, 3.6e3), (19.8, 19.8), (0.0145, 0.0065)
+FOAM = saf6060_foam()                     # the elastic hyperfoam of the study, both codes use it
 
 
 def seatfem_block(nx: int, ny: int, energy_tol: float = 1e-12) -> np.ndarray:
     """Top reaction force (N, per m depth, compression negative) after each step: (STEPS,)."""
     mesh = rectangle(WIDTH, HEIGHT, nx, ny, cell_type="quad4")
-    foam = Hyperfoam(mu=MU, alpha=ALPHA, beta=BETA, density=60.0)
-    body = Body(mesh, "block", Quad4(), foam)
+    body = Body(mesh, "block", Quad4(), FOAM)
     bottom, top = mesh.node_sets["bottom"], mesh.node_sets["top"]
     corner = bottom[np.argmin(mesh.points[bottom, 0])]
     model = Model(mesh, [body], gravity=(0.0, 0.0), dirichlet=[
@@ -74,8 +73,8 @@ def felupe_block(nx: int, ny: int) -> np.ndarray:
     bounds = {"bottom": fem.Boundary(field[0], fy=0.0, skip=(1, 0)),
               "corner": fem.Boundary(field[0], mask=(x == 0.0) & (y == 0.0), skip=(0, 1)),
               "move": fem.Boundary(field[0], fy=HEIGHT, skip=(1, 0))}
-    foam = mat.Hyperelastic(mat.models.hyperelastic.storakers, mu=list(MU), alpha=list(ALPHA),
-                            beta=list(BETA))
+    foam = mat.Hyperelastic(mat.models.hyperelastic.storakers, mu=list(FOAM.mu),
+                            alpha=list(FOAM.alpha), beta=list(FOAM.beta))
     solid = fem.SolidBody(foam, field)
     top = np.isclose(y, HEIGHT)
     forces = []

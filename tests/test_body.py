@@ -9,7 +9,8 @@ from seatfem.mesh import rectangle
 from seatfem.model.body import Body
 from seatfem.model.bulk_viscosity import BulkViscosity
 from seatfem.verification.element_convergence import SmallStrainElastic
-from seatfem.verification.elements import distorted_square, saf6060_elastic
+from seatfem.materials import saf6060_foam
+from seatfem.verification.elements import distorted_square
 
 CASES = [(Tri3(), "tri3"), (Tri6(), "tri6"), (Quad4(), "quad4"), (Quad4R(), "quad4"),
          (Quad9(), "quad9")]
@@ -18,7 +19,7 @@ CASES = [(Tri3(), "tri3"), (Tri6(), "tri6"), (Quad4(), "quad4"), (Quad4R(), "qua
 @pytest.mark.parametrize("element, cell_type", CASES, ids=lambda x: repr(x))
 def test_lumped_mass_sums_to_rho_area_thickness_and_is_positive(element, cell_type):
     mesh, _ = distorted_square(cell_type)
-    body = Body(mesh, "block", element, saf6060_elastic(), thickness=0.3)
+    body = Body(mesh, "block", element, saf6060_foam(), thickness=0.3)
     m = body.lumped_mass()
     assert m.sum() == pytest.approx(60.0 * 1.0 * 0.3, rel=1e-13)
     assert np.all(m[body.nodes] > 0)
@@ -45,8 +46,8 @@ def test_stable_step_formulas():
 
 def test_bulk_viscosity_dissipates_and_shortens_the_step():
     mesh = rectangle(0.1, 0.1, 2, 2)
-    body = Body(mesh, "block", Quad4R(), saf6060_elastic())
-    off = Body(mesh, "block", Quad4R(), saf6060_elastic(), bulk_viscosity=None)
+    body = Body(mesh, "block", Quad4R(), saf6060_foam())
+    off = Body(mesh, "block", Quad4R(), saf6060_foam(), bulk_viscosity=None)
     u = np.zeros((mesh.n_points, 2))
     v = np.column_stack([np.zeros(mesh.n_points), -1.0 * mesh.points[:, 1]])   # ε̇_yy = −1/s
     f_on, state = body.internal_force(u, v, 1e-4, body.initial_state())
@@ -84,12 +85,12 @@ def test_inverted_mesh_cell_is_named():
     mesh = rectangle(1.0, 1.0, 2, 1)
     mesh.blocks[0].cells[1] = mesh.blocks[0].cells[1][::-1]      # clockwise
     with pytest.raises(InputError, match="mesh cell 1 of part 'block' is inverted"):
-        Body(mesh, "block", Quad4(), saf6060_elastic())
+        Body(mesh, "block", Quad4(), saf6060_foam())
 
 
 def test_inverted_element_during_a_run_raises_numerical_failure():
     mesh = rectangle(1.0, 1.0, 2, 1)
-    body = Body(mesh, "block", Quad4R(), saf6060_elastic())
+    body = Body(mesh, "block", Quad4R(), saf6060_foam())
     u = np.zeros((mesh.n_points, 2))
     u[mesh.node_sets["top"], 1] = -1.5                           # pushed through the bottom
     with pytest.raises(NumericalFailure, match="inverted element") as info:
@@ -100,9 +101,9 @@ def test_inverted_element_during_a_run_raises_numerical_failure():
 def test_element_that_does_not_fit_the_cells():
     mesh = rectangle(1.0, 1.0, 2, 1, cell_type="tri3")
     with pytest.raises(InputError, match="Quad4R does not fit cell_type = 'tri3'"):
-        Body(mesh, "block", Quad4R(), saf6060_elastic())
+        Body(mesh, "block", Quad4R(), saf6060_foam())
     with pytest.raises(InputError, match="thickness"):
-        Body(mesh, "block", Tri3(), saf6060_elastic(), thickness=0.0)
+        Body(mesh, "block", Tri3(), saf6060_foam(), thickness=0.0)
 
 
 def test_flanagan_belytschko_step_is_below_the_one_point_eigenvalue_step():
@@ -121,7 +122,7 @@ def test_flanagan_belytschko_step_is_below_the_one_point_eigenvalue_step():
                                                 (Tri3(), "tri3")], ids=repr)
 def test_damping_matrix_matches_finite_differences_in_velocity(element, cell_type):
     mesh, _ = distorted_square(cell_type, n=3)
-    body = Body(mesh, "block", element, saf6060_elastic())
+    body = Body(mesh, "block", element, saf6060_foam())
     rng = np.random.default_rng(4)
     u = np.column_stack([0.05 * mesh.points[:, 0], -0.2 * mesh.points[:, 1]])
     v = 0.3 * rng.standard_normal(u.shape)

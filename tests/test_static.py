@@ -11,7 +11,8 @@ from seatfem.mesh import rectangle
 from seatfem.model import Dirichlet, Model, NodalLoad, Ramp
 from seatfem.model.body import Body
 from seatfem.verification.element_convergence import SmallStrainElastic
-from seatfem.verification.elements import foam_block_model, saf6060_elastic
+from seatfem.materials import saf6060_foam
+from seatfem.verification.elements import foam_block_model
 
 
 def test_reactions_balance_the_applied_load_and_history_is_kept():
@@ -35,7 +36,7 @@ def test_reactions_balance_the_applied_load_and_history_is_kept():
 def sticking_platens(strain):
     """A foam block glued to both platens: it barrels, so the predictor is not exact."""
     mesh = rectangle(0.2, 0.08, 8, 4)
-    body = Body(mesh, "block", Quad4(), saf6060_elastic())
+    body = Body(mesh, "block", Quad4(), saf6060_foam())
     bottom, top = mesh.node_sets["bottom"], mesh.node_sets["top"]
     return Model(mesh, [body], gravity=(0.0, 0.0), dirichlet=[
         Dirichlet(bottom, 0), Dirichlet(bottom, 1), Dirichlet(top, 0),

@@ -23,19 +23,13 @@ from seatfem.elements import Quad4, Quad4R, Quad9, Tri3, Tri6
 from seatfem.integrators.linear_solver import SuperLU
 from seatfem.integrators.newton import newton
 from seatfem.integrators.static import Static
-from seatfem.materials.hyperfoam import Hyperfoam
-from seatfem.materials.neohookean import NeoHookean
+from seatfem.materials import NeoHookean, saf6060_foam
 from seatfem.mesh import rectangle
 from seatfem.model import Dirichlet, Model, Ramp
 from seatfem.model.body import Body
 from seatfem.verification.record import Record
 
 CELL_TYPES = {Tri3: "tri3", Tri6: "tri6", Quad4: "quad4", Quad4R: "quad4", Quad9: "quad9"}
-
-
-def saf6060_elastic() -> Hyperfoam:
-    """The elastic (long-term) part of SAF 6060: μ = (4.81, 3.6) kPa, α = 19.8, β = (0.0145, 0.0065)."""
-    return Hyperfoam(mu=(4.81e3, 3.6e3), alpha=(19.8, 19.8), beta=(0.0145, 0.0065), density=60.0)
 
 
 def distorted_square(cell_type: str, n: int = 4, amount: float = 0.2, seed: int = 1):
@@ -146,7 +140,7 @@ def tangent_matches_finite_differences() -> Record:
     for element, cell_type in ((Quad4(), "quad4"), (Quad4R(), "quad4"), (Tri3(), "tri3"),
                                (Quad9(), "quad9")):
         mesh = rectangle(0.2, 0.08, 5, 2, cell_type=cell_type)
-        body = Body(mesh, "block", element, saf6060_elastic())
+        body = Body(mesh, "block", element, saf6060_foam())
         state = body.initial_state()
         u = np.column_stack([-0.3 * mesh.points[:, 0] * 0.2, -0.3 * mesh.points[:, 1]])
         u += 5e-4 * rng.standard_normal(u.shape)
@@ -165,7 +159,7 @@ def tangent_matches_finite_differences() -> Record:
 def foam_block_model(nx: int, ny: int, strain: float, width=0.5, height=0.08):
     """A SAF 6060 block between frictionless platens, top pushed down by ``strain · height``."""
     mesh = rectangle(width, height, nx, ny)
-    body = Body(mesh, "block", Quad4(), saf6060_elastic())
+    body = Body(mesh, "block", Quad4(), saf6060_foam())
     bottom, top = mesh.node_sets["bottom"], mesh.node_sets["top"]
     model = Model(mesh, [body], gravity=(0.0, 0.0), dirichlet=[
         Dirichlet(bottom, 1), Dirichlet(bottom[:1], 0),
@@ -180,7 +174,7 @@ def saf6060_block_equals_material_point() -> Record:
     result = Static(model, 5, force_tol=1e-12).solve(1.0)
     dofs = 2 * np.searchsorted(model.dofs.free_nodes, top) + 1
     computed = result.reactions[dofs].sum() / width
-    foam = saf6060_elastic()
+    foam = saf6060_foam()
 
     def lateral(x):                       # P_xx(λx, λy = 1 − strain) = 0 for the free sides
         F = np.diag([x[0], 1.0 - strain, 1.0])
