@@ -6,8 +6,8 @@ part only: μ = (4.81, 3.6) kPa, α = 19.8, β = (0.0145, 0.0065); FElupe calls 
 between frictionless platens: the bottom is held in y (one corner node also in x), the top is
 pushed down by 40 % of the height in 10 equal steps, free to slide in x. Each step is solved
 by Newton's method to a relative residual of 1e-8 (seatfem: force norm relative to the
-reaction scale; FElupe: its default, the free-dof residual norm over the reaction norm below
-√eps ≈ 1.5e-8).
+reaction scale, and its energy test at 1e-12; FElupe: its default, the free-dof residual norm
+over the reaction norm below √eps ≈ 1.5e-8).
 
 BLAS runs single-threaded (``OPENBLAS_NUM_THREADS=1`` unless already set), for both codes in
 the same process: on a small shared machine OpenBLAS worker threads spin on busy cores and made a
@@ -15,7 +15,8 @@ the same process: on a small shared machine OpenBLAS worker threads spin on busy
 
 Printed: both wall times (median of the repeats, in one run), their ratio, the top reaction
 force of each code after every step and their largest relative difference; the last line is
-one JSON object. FElupe (with its ``tensortrax`` autodiff backend) is needed only here.
+one JSON object. FElupe with its ``tensortrax`` autodiff backend (``pip install felupe
+tensortrax``) is needed only here.
 
 The runs take turns (seatfem, FElupe, seatfem, ...) and each time is the median of its turns.
 ``--force-only`` adds a seatfem run without Newton's energy test, to show what that test costs.
