@@ -2,10 +2,13 @@
 
 The explicit run drops the body through the gap and integrates the full settle time with
 central differences (variable mass scaling to a target step: the settled state does not depend
-on the mass, gravity acts on the physical mass). Both end states are read by the same sensors.
+on the mass, gravity acts on the physical mass; the target must stay below the contact
+penalty's own limit, about 1.2e-4 s at mesh size 0.024, which mass scaling does not raise).
+Both end states are read by the same sensors. With friction the settled state depends on the
+path (a drop with bounces against a steady lowering); ``--friction 0`` removes that.
 
     python bench/seat_settle_reference.py [--cushion elastic20000] [--mesh-size 0.024]
-        [--duration 15] [--target-step 2e-4]
+        [--duration 15] [--target-step 1e-4] [--friction MU]
 
 Prints the sensor values of both methods, their differences, the explicit run's kinetic energy
 history, and as its last line one JSON object.
@@ -16,7 +19,9 @@ from __future__ import annotations
 import argparse
 import json
 import warnings
+from dataclasses import replace
 
+from seatfem.scene import PaperScene
 from seatfem.study import build_seat_model
 from seatfem.study.sensors import SeatSensors
 from seatfem.study.settle import settle
@@ -30,10 +35,13 @@ def main() -> None:
     parser.add_argument("--cushion", default="elastic20000")
     parser.add_argument("--mesh-size", type=float, default=0.024)
     parser.add_argument("--duration", type=float, default=None)
-    parser.add_argument("--target-step", type=float, default=2e-4)
+    parser.add_argument("--target-step", type=float, default=1e-4)
+    parser.add_argument("--friction", type=float, default=None,
+                        help="contact friction coefficient (default: the scene's 0.5)")
     args = parser.parse_args()
     warnings.simplefilter("ignore")
-    seat = build_seat_model(cushion=args.cushion, mesh_size=args.mesh_size)
+    scene = PaperScene() if args.friction is None else replace(PaperScene(), friction=args.friction)
+    seat = build_seat_model(scene=scene, cushion=args.cushion, mesh_size=args.mesh_size)
     sensors = SeatSensors(seat)
     weight = seat.weight_N
     history = []
@@ -62,7 +70,8 @@ def main() -> None:
           f"increments); explicit wall {explicit.wall_s:.1f} s ({explicit.increments} increments,"
           f" kinetic energy at the end {explicit.kinetic_J:.3e} J, added mass "
           f"{explicit.solution.added_mass:.2f} kg)")
-    figures = {"cushion": args.cushion, "mesh_size_m": args.mesh_size, "duration_s": duration,
+    figures = {"cushion": args.cushion, "friction": seat.scene.friction,
+               "mesh_size_m": args.mesh_size, "duration_s": duration,
                "weight_N": weight, "quasi_static_wall_s": quasi.wall_s,
                "explicit_wall_s": explicit.wall_s, "explicit_increments": explicit.increments,
                "explicit_kinetic_J": explicit.kinetic_J,
