@@ -175,3 +175,32 @@ def test_bad_input_names_the_culprit():
 
 def test_constant_amplitude_defaults_to_fixed():
     assert Dirichlet([1], 0).amplitude == Constant(0.0)
+
+
+def test_prescribed_is_cached_but_follows_time():
+    model, body, rigid = square_with_rigid_triangle()
+    drive = Harmonic(0.01, 1.0)
+    model = Model(model.mesh, [body], rigid_bodies=[rigid], dirichlet=[Dirichlet([1], 1, drive)])
+    assert model.prescribed(0.25).u == pytest.approx([0.01])
+    assert model.prescribed(0.75).u == pytest.approx([-0.01])
+    empty = Model(model.mesh, [body], rigid_bodies=[rigid]).prescribed(0.0)
+    assert empty.dofs.size == 0 and empty.u.size == 0
+
+
+def test_rigid_slave_nodes_take_the_rigid_mass_in_the_stable_step():
+    from seatfem.contact import PenaltyContact
+    from seatfem.elements import Quad4
+    from seatfem.materials import NeoHookean
+    from seatfem.mesh import rectangle
+    from seatfem.model import Body
+
+    mesh = rectangle(0.1, 0.02, 5, 2)
+    body = Body(mesh, "block", Quad4(), NeoHookean(mu=1e4, K=5e4, density=100.0))
+    top = mesh.node_sets["top"]
+    plate = RigidBody("plate", top, point_mass_kg=1.0)
+    contact = PenaltyContact(top, mesh.side_sets["bottom"], mesh.points, thickness=1.0, penalty=1e6,
+                             friction=0.0)
+    model = Model(mesh, [body], rigid_bodies=[plate], contacts=[contact])
+    dt = model.stable_time_step(np.zeros(model.n_dof), model.initial_state())
+    dt_elements = body.stable_time_step(np.zeros((mesh.n_points, 2)), body.initial_state())
+    assert np.isfinite(dt) and 0.0 < dt <= dt_elements

@@ -81,10 +81,14 @@ class Model:
             self.rigid_centre.append(c)
             self.rigid_inertia.append(inertia)
             offsets.append(self.points[rigid.nodes] - c)
+        self._moving_mass = self.nodal_mass.copy()      # mass that moves with each node
+        for rigid, m in zip(self.rigid_bodies, self.rigid_mass):
+            self._moving_mass[rigid.nodes] = m
         self.dofs = DofMap(n_points, active, [r.nodes for r in self.rigid_bodies], offsets)
         self.n_dof = self.dofs.n_dof
         self._mass = self._assemble_mass()
         self._dirichlet = [self._dirichlet_dofs(bc) for bc in dirichlet]
+        self._prescribed_dofs, self._prescribed_owner = self._index_prescribed()
         self._loads = [self._load_dofs(load) for load in loads]
 
     # -- set-up -------------------------------------------------------------------------
@@ -195,31 +199,37 @@ class Model:
             np.add.at(f, dofs, magnitude * amplitude.value(t))
         return f
 
-    def prescribed(self, t):
+    def _index_prescribed(self) -> tuple[np.ndarray, np.ndarray]:
+        """Prescribed dofs (sorted, unique) and the condition that sets each; the later wins."""
         if not self._dirichlet:
-            empty = np.array([], dtype=float)
-            return Prescribed(np.array([], dtype=np.int64), empty, empty, empty)
+            return np.array([], dtype=np.int64), np.array([], dtype=np.int64)
         dofs = np.concatenate([d for d, _ in self._dirichlet])
-        u = np.concatenate([np.full(d.size, a.value(t)) for d, a in self._dirichlet])
-        v = np.concatenate([np.full(d.size, a.rate(t)) for d, a in self._dirichlet])
-        acc = np.concatenate([np.full(d.size, a.acceleration(t)) for d, a in self._dirichlet])
-        # the later condition wins: keep the last occurrence of each dof
-        rev_unique, rev_index = np.unique(dofs[::-1], return_index=True)
-        keep = dofs.size - 1 - rev_index
-        return Prescribed(rev_unique, u[keep], v[keep], acc[keep])
+        owner = np.concatenate([np.full(d.size, i) for i, (d, _) in enumerate(self._dirichlet)])
+        unique, last_from_end = np.unique(dofs[::-1], return_index=True)
+        return unique, owner[dofs.size - 1 - last_from_end]
+
+    def prescribed(self, t):
+        dofs, owner = self._prescribed_dofs, self._prescribed_owner
+        amplitudes = [a for _, a in self._dirichlet]
+        u = np.array([a.value(t) for a in amplitudes] or [0.0])[owner]
+        v = np.array([a.rate(t) for a in amplitudes] or [0.0])[owner]
+        acc = np.array([a.acceleration(t) for a in amplitudes] or [0.0])[owner]
+        return Prescribed(dofs, u, v, acc)
 
     def stable_time_step(self, q, state) -> float:
         """min over elements of Δt_e, lowered by each contact's penalty springs.
 
         See :func:`seatfem.contact.stiffness.penalty_time_step`; the master mass is taken as the
-        mean lumped mass of the contact's master nodes.
+        mean lumped mass of the contact's master nodes. A node of a rigid body moves with the
+        whole body's mass.
         """
         u = self.dofs.nodal(q)
         dt = min(body.stable_time_step(u, s) for body, s in zip(self.bodies, state.bodies))
         for contact in self.contacts:
             master = np.unique(np.asarray(contact.master_edges))
-            dt = penalty_time_step(dt, contact.nodal_stiffness(), self.nodal_mass[contact.slave_nodes],
-                                   float(np.mean(self.nodal_mass[master])))
+            dt = penalty_time_step(dt, contact.nodal_stiffness(),
+                                   self._moving_mass[contact.slave_nodes],
+                                   float(np.mean(self._moving_mass[master])))
         return dt
 
     # -- mass scaling (the optional protocol of seatfem.integrators.mass_scaling) -------
