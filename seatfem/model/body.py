@@ -172,7 +172,7 @@ class Body:
         bv = self.bulk_viscosity
         p = bv.pressure(rate, self.density, wave, length)
         JdV = J * self._volumes_t
-        power = float(np.vdot(p * rate, JdV))
+        power = float(np.einsum("qe,qe->", p * rate, JdV))     # no BLAS call on the hot path
         C = None
         if with_damping:
             slope = (bv.pressure_slope(rate, self.density, wave, length) * JdV).T   # (n_el, n_qp)

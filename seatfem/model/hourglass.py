@@ -67,7 +67,7 @@ class HourglassControl:
         q = self.amplitudes(u_t if stiff else v_t)
         Q = self.kappa * q                                                # (2, n_el)
         f = self._gamma_t[None] * Q[:, None]
-        work = float(np.vdot(Q, q))
+        work = float(np.einsum("ie,ie->", Q, q))         # (einsum here does not call BLAS)
         energy, power = (0.5 * work, 0.0) if stiff else (0.0, work)
         return f, energy, power
 
