@@ -63,21 +63,24 @@ for name, m in bases.items():
 # $\varepsilon = \lambda - 1$.
 
 # +
-strain = np.linspace(-0.7, 0.0, SAMPLES)
+strain = np.linspace(-0.8, -0.01, SAMPLES)
 fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
 for ax, mode in zip(axes, ("uniaxial", "confined")):
     for name, m in bases.items():
         ax.plot(-strain, -nominal_stress(m, mode, strain, on_failure="nan") / 1e3, label=name)
     ax.set(title=f"{mode} compression", xlabel="compressive strain  1 − λ", yscale="log",
-           ylim=(0.05, 300))
+           ylim=(0.1, 300))
 axes[0].set_ylabel("nominal stress −P (kPa)")
 axes[0].legend()
 plt.tight_layout()
 plt.show()
 # -
 
-# The foam follows the elastic cushions up to about 40 % strain and then stiffens sharply
-# (densification: the cell walls touch). The muscle is stiffer everywhere.
+# Read the curves on the log scale. Beyond a few per cent the foam enters a long *plateau*
+# near 1 kPa (its cell walls buckle), then stiffens slowly as the cells close; the elastic
+# cushions, stiffer at small strain only by their E, keep climbing and carry several times the
+# foam's stress at 50 %. Confinement hardly matters for the foam (ν ≈ 0) but stiffens the
+# elastic cushions (ν = 0.3) and, much more, the nearly incompressible muscle.
 #
 # The material-point driver `seatfem.materials.driver` calls a material exactly as an element
 # does (F, state, Δt → P, new state) and finds the stress-free directions by Newton's method.
@@ -99,8 +102,14 @@ for name in ("SAF 6060 foam", "Elastic 15000"):
 #
 # which is *not monotonic*: the compressive force peaks at $\lambda = 1/\sqrt3$ and falls back to
 # zero as $\lambda \to 0$. A bar of SVK material can be crushed to zero length by a finite force.
-# The Hencky law (`LinearElastic`, Hooke's law between Kirchhoff stress and logarithmic strain)
-# and neo-Hookean do not have this defect.
+#
+# The same defect hides in volumetric energies. The neo-Hookean law here,
+# $W = \tfrac{\mu}{2}(\bar I_1 - 3) + \tfrac{K}{2}(J-1)^2$, costs only the finite energy $K/2$
+# to crush a volume to $J = 0$; with the low bulk modulus of $\nu = 0$ it squeezes sideways
+# too and its force also turns back. The Hencky law (`LinearElastic`: Hooke's law between
+# Kirchhoff stress and logarithmic strain, $\tau = K \ln J\, I + 2\mu\, \mathrm{dev}\ln V$)
+# and the hyperfoam ($J^{-\alpha\beta}$) need infinite energy to reach $J = 0$, so their
+# resistance grows without bound. This is why the cushions use Hencky and hyperfoam.
 
 # +
 E_svk = 20e3
@@ -112,7 +121,8 @@ for name, m in laws.items():
     plt.plot(1.0 + strain, nominal_stress(m, "uniaxial", strain, on_failure="nan") / 1e3, label=name)
 plt.axvline(1 / np.sqrt(3), color="grey", ls=":", label="λ = 1/√3")
 plt.xlabel("stretch λ"); plt.ylabel("nominal stress P (kPa)"); plt.legend(); plt.grid(alpha=0.3)
-plt.title("uniaxial stress, E = 20 kPa, ν = 0")
+plt.ylim(-25.0, 5.0)
+plt.title("uniaxial stress, E = 20 kPa, ν = 0 (Hencky runs off the bottom towards −∞)")
 plt.show()
 
 P_svk = nominal_stress(laws["Saint Venant–Kirchhoff"], "uniaxial", strain)
@@ -134,11 +144,19 @@ assert abs(lam_peak - 1 / np.sqrt(3)) < 2 * (strain[1] - strain[0])
 # i.e. at a nominal strain of $1/\sqrt2 - 1 = -0.2929$.
 
 # +
-for name, m in {**bases, "SVK (ν = 0)": laws["Saint Venant–Kirchhoff"]}.items():
+others = {"SVK (ν = 0)": laws["Saint Venant–Kirchhoff"], "neo-Hookean (ν = 0)": laws["neo-Hookean"]}
+for name, m in {**bases, **others}.items():
     print(f"--- {name}")
     for r in stable_ranges(m):
         print("   ", r.describe())
 
+# -
+
+# The cushions are stable over the whole range examined, the muscle only within about −70 … +29 %
+# in uniaxial stress (a fitted polynomial is trustworthy only near its test data), and both
+# laws of section 3 lose stability in compression. The SVK limit has the closed form above:
+
+# +
 svk_limit = stable_ranges(laws["Saint Venant–Kirchhoff"])[0].lower
 print(f"SVK uniaxial limit {svk_limit:.5f}, theory {1/np.sqrt(2) - 1:.5f}")
 assert abs(svk_limit - (1 / np.sqrt(2) - 1)) < 1e-5
