@@ -88,3 +88,18 @@ def test_bad_settle_input():
         settle(seat, "implicit")
     with pytest.raises(InputError, match="lowering_speed"):
         settle(seat, lowering_speed=-1.0)
+
+
+def test_explicit_step_from_the_settled_state_stays_at_rest(settled):
+    # the vibration step starts from the settled state: with the base still, central
+    # differences must find an equilibrium there (hourglass and bulk viscosity included)
+    from seatfem.analysis import Analysis, Step
+    from seatfem.integrators.central_difference import CentralDifference
+
+    seat, reading, result = settled
+    final = Analysis(seat.model, [Step("rest", 0.01, CentralDifference())],
+                     quiet=True).run(start=result.solution).final
+    after = SeatSensors(seat).read(final.q, final.system_state, time=final.time)
+    assert final.energy.kinetic < 1e-9 * seat.weight_N * seat.scene.gap_m
+    assert abs(after.it_displacement_y_m - reading.it_displacement_y_m) < 1e-7
+    assert after.pressure_B_Pa == pytest.approx(reading.pressure_B_Pa, rel=1e-5)
