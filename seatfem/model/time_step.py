@@ -9,7 +9,9 @@ In the current configuration ``x``, with dilatational wave speed ``c_d = √(M/�
   is not safe);
 * any other element: ``Δt = 2/ω_max`` with ``ω_max² = λ_max(M_e⁻¹ K_e)``, the element
   eigenvalue bound (Irons), for an isotropic element of the current moduli
-  (``λ = M − 2G``, ``G``) on the current geometry with the HRZ-lumped mass.
+  (``λ = M − 2G``, ``G``) on the current geometry with the HRZ-lumped mass. It costs about
+  5 µs per element (a batched 2n_en × 2n_en eigenvalue problem) against ~0.3 µs for the closed
+  forms, so explicit runs should use ``Quad4R`` or ``Tri3``.
 
 A damping fraction ``ξ`` of the highest mode (bulk viscosity) reduces each step by
 ``√(1 + ξ²) − ξ``.
@@ -65,7 +67,8 @@ def eigenvalue_time_steps(gradients: np.ndarray, volumes: np.ndarray, mass: np.n
     D[:, 0, 0] += 2 * shear
     D[:, 1, 1] += 2 * shear
     D[:, 2, 2] = shear
-    K = np.einsum("eqki,ekl,eqlj,eq->eij", B, D, B, volumes)
+    DB = (D[:, None] @ B) * volumes[..., None, None]                    # (n_el, n_qp, 3, 2 n_en)
+    K = np.swapaxes(B.reshape(n_el, -1, 2 * n_en), 1, 2) @ DB.reshape(n_el, -1, 2 * n_en)
     s = 1.0 / np.sqrt(np.repeat(mass, 2, axis=1))                       # (n_el, 2 n_en)
     omega2 = np.linalg.eigvalsh(s[:, :, None] * K * s[:, None, :])[:, -1]
     return 2.0 / np.sqrt(np.maximum(omega2, np.finfo(float).tiny))
