@@ -68,7 +68,7 @@ class PressureHistory:
 
 def pressure_chart(history: PressureHistory, cursor_time: float | None = None, *,
                    y_max: float | None = None, title: str = "Contact pressure at the sensors",
-                   font_size: int = 14):
+                   font_size: int = 12):
     """A :class:`pyvista.Chart2D` of ``history`` in kPa against time in s.
 
     Parameters
@@ -152,7 +152,8 @@ def combined_image(frame, history: PressureHistory, field: str = "von_mises_Pa",
                           **field_options)
         p.subplot(0, 1)
         p.set_background("white")
-        p.add_chart(pressure_chart(history, frame.time, y_max=y_max))
+        p.add_chart(pressure_chart(history, frame.time, y_max=y_max,
+                                   font_size=int(np.clip(height / 40.0, 9, 24))))
         image = p.screenshot(return_img=True)
     finally:
         p.close()

@@ -75,6 +75,12 @@ def display_unit(name: str) -> tuple[float, str]:
     return 1.0, ""
 
 
+def font_size_for(width: int, height: int) -> int:
+    """Text size (points) that suits a viewport of ``width`` × ``height`` pixels:
+    ``min(height/42, width/80)`` clipped to [7, 28]."""
+    return int(np.clip(min(height / 42.0, width / 80.0), 7, 28))
+
+
 def _white_box(text_property) -> None:
     """A translucent white box behind a text, so it reads over the field."""
     text_property.SetBackgroundColor(1.0, 1.0, 1.0)
@@ -109,7 +115,7 @@ def _deformed_grid(frame, scale: float):
 def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
                clim: tuple[float, float] | None = None, zoom_it: bool = False,
                viewport: tuple[int, int, int, int] | None = None, show_edges: bool = True,
-               title: str | None = None, font_size: int = 14) -> View:
+               title: str | None = None, font_size: int | None = None) -> View:
     """Draw ``field`` of ``frame`` into the active renderer of plotter ``p``.
 
     Parameters
@@ -130,6 +136,8 @@ def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
         (left, top, width, height) of this renderer in image pixels; default the whole window.
     title : str, optional
         Default ``"<field label> — <frame title>"``.
+    font_size : int, optional
+        Default :func:`font_size_for` the viewport.
 
     Returns
     -------
@@ -153,6 +161,7 @@ def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
     window = tuple(int(v) for v in p.window_size)
     viewport = (0, 0, *window) if viewport is None else tuple(int(v) for v in viewport)
     label = f"{frame.label(field)} ({unit})" if unit else frame.label(field)
+    font_size = font_size_for(viewport[2], viewport[3]) if font_size is None else int(font_size)
     bar = dict(title=label, n_labels=6, fmt="%.3g", color="black", vertical=False,
                width=0.5, height=0.07, position_x=0.25, position_y=0.03,
                title_font_size=font_size + 2, label_font_size=font_size)
