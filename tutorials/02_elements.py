@@ -108,7 +108,7 @@ ratios = {name: [ec.pressurised_cylinder(make(), nu=nu) for nu in nus]
           for name, make in (("Quad4 (2 × 2 Gauss)", Quad4), ("Quad4R (1 point)", Quad4R))}
 for name, values in ratios.items():
     plt.semilogx([1 / (1 - 2 * nu) for nu in nus], values, "o-", label=name)
-plt.xlabel("K / μ ∝ 1/(1 − 2ν)"); plt.ylabel("u_r(a) computed / exact")
+plt.xlabel("1/(1 − 2ν)   (∝ K/μ)"); plt.ylabel("u_r(a) computed / exact")
 plt.ylim(0, 1.1); plt.grid(alpha=0.3); plt.legend()
 plt.title("pressurised cylinder: locking as ν → 0.5")
 plt.show()
