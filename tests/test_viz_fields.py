@@ -152,3 +152,33 @@ def test_gif_has_every_frame(renders):
     # the picture changes during the cycle: the cursor and the field move
     assert np.abs(frames[0].astype(float) - frames[-1].astype(float)).mean() > 0.5
 
+
+
+FIGURES_SCRIPT = r"""
+import json, sys
+from seatfem.viz.offscreen import RenderUnavailable, require_rendering
+try:
+    require_rendering()
+except RenderUnavailable as error:
+    print(json.dumps({"unavailable": str(error)}))
+    sys.exit(0)
+from seatfem.viz.settled_figures import settled_field_figures
+print(json.dumps({"paths": [str(p) for p in settled_field_figures(sys.argv[1], quick=True)]}))
+"""
+
+
+@pytest.mark.slow
+def test_settled_field_figures_quick(tmp_path):
+    out = subprocess.run([sys.executable, "-c", FIGURES_SCRIPT, str(tmp_path)], capture_output=True,
+                         text=True, env=clean_env(), timeout=600)
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    if "unavailable" in result:
+        pytest.skip(f"no off-screen rendering on this machine: {result['unavailable']}")
+    assert out.stderr.strip() == "", out.stderr
+    names = [p.rsplit("/", 1)[-1] for p in result["paths"]]
+    assert names == [f"settled_{field}_{c}.png" for field in ("mises", "pressure")
+                     for c in ("saf6060", "elastic15000", "elastic20000")]
+    for path in result["paths"]:
+        img = image(path)
+        assert img.shape[1] == 1600 and img.std() > 10.0
