@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from seatfem.analysis.progress import ProgressBar
 from seatfem.errors import InputError, NumericalFailure, check_range
 from seatfem.integrators.energy import EnergyBalance
 from seatfem.integrators.solution import SolutionState, free_inverse_mass
@@ -147,7 +148,7 @@ def prony_fraction(seat, system_state) -> float:
 def settle_quasi_static(seat, *, lowering_speed: float = 0.5, hold_tolerance: float = 0.02,
                         min_lowering: float = 2e-4, max_lowering: float = 4e-3,
                         release_time: float = 0.05, sit_steps: int = 12,
-                        progress=None) -> SettledState:
+                        progress=None, quiet: bool = True) -> SettledState:
     """Hold, lower, release and sit (see the module docstring); returns the settled state.
 
     Parameters
@@ -165,6 +166,8 @@ def settle_quasi_static(seat, *, lowering_speed: float = 0.5, hold_tolerance: fl
         Nominal increments from the release to ``scene.settle_time_s``.
     progress : callable, optional
         ``progress(stage, t, message)`` after each lowering increment and stage.
+    quiet : bool
+        No progress bar (in pseudo-time, up to ``scene.settle_time_s``).
     """
     check_range("lowering_speed", lowering_speed, 0.0, low_open=True)
     check_range("hold_tolerance", hold_tolerance, 0.0, 1.0, low_open=True, high_open=True)
@@ -172,7 +175,13 @@ def settle_quasi_static(seat, *, lowering_speed: float = 0.5, hold_tolerance: fl
     check_range("release_time", release_time, 0.0, low_open=True)
     scene, model = seat.scene, seat.model
     start = clock.perf_counter()
-    say = progress or (lambda stage, t, message: None)
+    bar = ProgressBar(scene.settle_time_s, quiet=quiet, description="settle")
+
+    def say(stage, t, message):
+        bar.describe(f"settle: {stage}")
+        bar.update(t, log[-1].t_end - log[-1].t_start)
+        if progress is not None:
+            progress(stage, t, message)
     depth_max = scene.gap_m + scene.cushion_thickness_m
     t_max = depth_max / lowering_speed
     hold_amplitude = Ramp(0.0, t_max, level=-depth_max)
@@ -224,6 +233,7 @@ def settle_quasi_static(seat, *, lowering_speed: float = 0.5, hold_tolerance: fl
                          f"release time {t2:.3g} s")
     q, state, _ = _static_segment(model, t2, t_end, q, state, sit_steps, log, "sit")
     say("sit", t_end, "settled")
+    bar.close(t_end)
     stages = _merge(log)
     return SettledState(solution=_at_rest(model, t_end, q, state), method="quasi-static",
                         wall_s=clock.perf_counter() - start,
@@ -266,12 +276,19 @@ def settle_explicit(seat, *, duration: float | None = None, mass_scaling_step: f
                         increments=final.increment)
 
 
-def settle(seat, method: str = "quasi-static", *, progress=None, **options) -> SettledState:
+def settle(seat, method: str = "quasi-static", **options) -> SettledState:
     """Settle ``seat`` by ``method`` (``"quasi-static"`` or ``"explicit"``); ``options`` go to
-    :func:`settle_quasi_static` or :func:`settle_explicit`. ``progress(stage, t, message)``
-    follows the quasi-static stages (the explicit run shows a progress bar unless ``quiet``)."""
+    :func:`settle_quasi_static` or :func:`settle_explicit` (both take ``quiet``; the
+    quasi-static one also ``progress(stage, t, message)``).
+
+    >>> from seatfem.study import build_seat_model
+    >>> seat = build_seat_model(cushion="saf6060", mesh_size=0.03)
+    >>> settled = settle(seat)                                   # doctest: +SKIP
+    >>> settled.solution.time, settled.kinetic_J                 # doctest: +SKIP
+    (15.0, 0.0)
+    """
     if method == "quasi-static":
-        return settle_quasi_static(seat, progress=progress, **options)
+        return settle_quasi_static(seat, **options)
     if method == "explicit":
         return settle_explicit(seat, **options)
     raise InputError(f"method = {method!r} is not allowed: must be one of {', '.join(METHODS)}")
