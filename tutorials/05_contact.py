@@ -184,6 +184,12 @@ print(f"stopped after {distance * 1e3:.2f} mm (theory {expected_distance * 1e3:.
       f"friction dissipated {friction_report.dissipation:.3f} J of the launch energy {kinetic_0:.3f} J")
 # -
 
+# The deceleration follows $\mu g$ closely; the small wiggles are the block rocking on its
+# micron-deep contact springs (friction couples its normal and tangential vibration). Near the
+# stop the node forces pass from slip to stick one by one, so the centre of mass creeps a
+# little further: the distance is 0.8 % long. Friction has taken almost all of the launch
+# energy; the rest is the block's residual vibration when the run ends.
+
 # ## 5. What the penalty costs: the stable step
 #
 # A penalty spring $k = \varepsilon\ell h$ on a slave node of mass $m_s$, pressed against a
