@@ -25,6 +25,8 @@ from seatfem.errors import InputError, check_range
 PART_TINT = {"cushion": "#dbe8f4", "muscle": "#f6ddd3"}
 BONE_COLOUR = "#cfc9bb"
 COLOUR_MAP = "turbo"
+#: Colour of values above the colour range (when a fixed ``clim`` clips the field).
+ABOVE_COLOUR = "#ff4fd8"
 #: Half the visible height (m) of the zoom on the IT.
 IT_ZOOM_HALF_HEIGHT_M = 0.05
 _UNIT = {"_Pa": (1e-3, "kPa"), "_m": (1e3, "mm")}
@@ -128,7 +130,8 @@ def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
         Deformation scale factor: the mesh is drawn at ``X + scale·u`` (1: true deformation).
     clim : (float, float), optional
         Colour range in the field's SI unit (Pa, m); default: 0 to the field's largest value.
-        Give the same range to frames that must compare.
+        Give the same range to frames that must compare. Values above it are drawn in
+        :data:`ABOVE_COLOUR` (and the colour bar says so).
     zoom_it : bool
         Frame the IT (``frame.marker("IT")``) ± :data:`IT_ZOOM_HALF_HEIGHT_M` instead of the
         whole model.
@@ -167,6 +170,9 @@ def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
                title_font_size=font_size + 2, label_font_size=font_size)
     colouring = dict(cmap=COLOUR_MAP, clim=(low * factor, high * factor), lighting=False,
                      scalar_bar_args=bar, nan_color="#e8e8e8")
+    if finite.size and finite.max() > high:
+        colouring["above_color"] = ABOVE_COLOUR
+        bar["above_label"] = "above"
 
     grid = _deformed_grid(frame, scale)
     parts = list(frame.mesh.parts)
@@ -185,7 +191,7 @@ def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
                        edge_color="#b0b0b0", line_width=0.4, lighting=False)
         line = _surface_line(frame, field, scale)
         line.point_data[label] = line.point_data[field] * factor
-        p.add_mesh(line, scalars=label, line_width=max(4, viewport[3] // 90),
+        p.add_mesh(line, scalars=label, line_width=max(4, viewport[3] // 60),
                    render_lines_as_tubes=False, **colouring)
     for index in range(len(parts)):
         piece = grid.extract_cells(np.flatnonzero(grid.cell_data["part"] == index))

@@ -5,7 +5,8 @@
 compare,
 
 * ``settled_mises_<cushion>.png`` — von Mises stress on the deformed mesh, whole scene at the
-  top and the IT region enlarged below;
+  top and the IT region enlarged below; the range ends at the 99th percentile of all cells
+  (:data:`MISES_PERCENTILE`), the few cells above it are drawn in the "above" colour;
 * ``settled_pressure_<cushion>.png`` — contact pressure along the cushion top.
 
 ``quick`` uses the coarse mesh (0.03 m, a few seconds per cushion) instead of the default one.
@@ -15,6 +16,8 @@ from __future__ import annotations
 
 import warnings
 from pathlib import Path
+
+import numpy as np
 
 #: Element size of the quick figures, m.
 QUICK_MESH_SIZE_M = 0.03
@@ -36,6 +39,17 @@ def settled_frames(quick: bool) -> dict:
         frames[cushion] = seat_frame(seat, settled, title=f"{cushion.label}, settled "
                                                           f"(t = {settled.solution.time:g} s)")
     return frames
+
+
+#: The von Mises colour range ends at this percentile of the cell values of all cushions: the
+#: few cells touching the rigid IT carry a mesh-dependent peak that would wash out the rest;
+#: cells above it are drawn in the "above" colour.
+MISES_PERCENTILE = 99.0
+
+
+def _mises_range(frames) -> tuple[float, float]:
+    values = np.concatenate([f.cell_fields["von_mises_Pa"] for f in frames])
+    return 0.0, float(np.percentile(values[np.isfinite(values)], MISES_PERCENTILE))
 
 
 def _top_range(frames, field: str) -> tuple[float, float]:
@@ -74,7 +88,7 @@ def settled_field_figures(out_dir: str | Path, quick: bool = False) -> list[Path
 
     out = Path(out_dir)
     frames = settled_frames(quick)
-    mises_range = _top_range(frames.values(), "von_mises_Pa")
+    mises_range = _mises_range(frames.values())
     pressure_range = _top_range(frames.values(), "contact_pressure_Pa")
     paths = [_two_views(frame, out / f"settled_mises_{cushion.value}.png", "von_mises_Pa", mises_range)
              for cushion, frame in frames.items()]
