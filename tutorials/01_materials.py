@@ -223,41 +223,58 @@ assert error < 5e-3
 # ## 6. Fitting constants to test data
 #
 # In practice the constants come from a test. To see that the fit works we make the "test"
-# ourselves: uniaxial and planar compression/tension data of a known hyperfoam,
+# ourselves: data of a known hyperfoam,
 #
 # $$W = \sum_i \frac{2\mu_i}{\alpha_i^2}\left(\lambda_1^{\alpha_i} + \lambda_2^{\alpha_i}
 #       + \lambda_3^{\alpha_i} - 3 + \frac{1}{\beta_i}\left(J^{-\alpha_i\beta_i} - 1\right)\right),$$
 #
-# and ask `fit_hyperfoam` to find $\mu_i, \alpha_i$ again (with $\beta_i = \nu/(1-2\nu)$ from a
-# given Poisson ratio). A fit with one kind of test only is usually not unique; two modes pin it.
+# and ask `fit_hyperfoam` to find $\mu_i, \alpha_i$ and a common $\beta$ again. Which tests?
+# For a foam with $\nu \approx 0$ a uniaxial and a planar test are almost the same test
+# (there is no lateral expansion to hold back), so the second test here is *volumetric*:
+# pressure against volume ratio $J$, which pins $\beta$, the foam's compressibility. The
+# data cover compression, where a cushion works, and a little tension.
 
 # +
 beta = 0.01
 truth = Hyperfoam(mu=(4e3, 1e3), alpha=(20.0, 2.0), beta=(beta, beta), density=60.0)
-e = np.linspace(-0.8, 0.5, 27)
+e = np.linspace(-0.8, 0.2, 26)
 uniaxial_data = (e, nominal_stress(truth, "uniaxial", e))
-planar_data = (e, nominal_stress(truth, "planar", e))
-fit = fit_hyperfoam(uniaxial_data, order=2, planar=planar_data, poisson=beta / (1 + 2 * beta),
-                    alpha0=(10.0, 1.0) if QUICK else None)
+stretch = np.linspace(0.7, 1.05, 15)
+volumetric_data = (stretch**3, driver.volumetric(truth, stretch).pressure)
+with np.errstate(over="ignore", invalid="ignore"):   # some trial exponents overflow; those starts lose
+    fit = fit_hyperfoam(uniaxial_data, order=2, volumetric=volumetric_data,
+                        alpha0=(10.0, 1.0) if QUICK else None)
 print("fitted mu   :", fit.material.mu, " true", truth.mu)
 print("fitted alpha:", fit.material.alpha, " true", truth.alpha)
+print("fitted beta :", fit.material.beta, " true", truth.beta)
 print(f"rms relative residual {fit.rms_relative_error:.2e}")
 for r in fit.stability:
     print("   ", r.describe())
 
-plt.plot(*uniaxial_data, "o", mfc="none", label="uniaxial data")
-plt.plot(*planar_data, "s", mfc="none", label="planar data")
-e_fine = np.linspace(-0.8, 0.5, 200)
-plt.plot(e_fine, nominal_stress(fit.material, "uniaxial", e_fine), label="fit, uniaxial")
-plt.plot(e_fine, nominal_stress(fit.material, "planar", e_fine), label="fit, planar")
-plt.xlabel("nominal strain"); plt.ylabel("nominal stress (Pa)"); plt.legend(); plt.grid(alpha=0.3)
+fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
+e_fine = np.linspace(-0.8, 0.2, 200)
+axes[0].plot(*uniaxial_data, "o", mfc="none", label="uniaxial data")
+axes[0].plot(e_fine, nominal_stress(fit.material, "uniaxial", e_fine), label="fit")
+axes[0].set(xlabel="nominal strain", ylabel="nominal stress (Pa)", title="uniaxial")
+s_fine = np.linspace(0.7, 1.05, 100)
+axes[1].plot(*volumetric_data, "s", mfc="none", label="volumetric data")
+axes[1].plot(s_fine**3, driver.volumetric(fit.material, s_fine).pressure, label="fit")
+axes[1].set(xlabel="volume ratio J", ylabel="pressure (Pa)", title="volumetric")
+for ax in axes:
+    ax.legend(); ax.grid(alpha=0.3)
+plt.tight_layout()
 plt.show()
 # -
 
+# Without `alpha0` (the default fidelity) the fit tries a dozen starting exponents and keeps
+# the best, because the least-squares problem has several local minima; a good guess (quick
+# mode) converges from one start. The terms may come back in another order: the sum is the same.
+#
 # **The checked number.** The fit must give back the constants it was made from, to 0.1 %.
 
 order = np.argsort(fit.material.alpha)[::-1]
 mu_error = np.abs(fit.material.mu[order] / np.asarray(truth.mu) - 1.0).max()
 alpha_error = np.abs(fit.material.alpha[order] / np.asarray(truth.alpha) - 1.0).max()
-print(f"largest relative error: mu {mu_error:.1e}, alpha {alpha_error:.1e}")
-assert mu_error < 1e-3 and alpha_error < 1e-3
+beta_error = np.abs(fit.material.beta / beta - 1.0).max()
+print(f"largest relative error: mu {mu_error:.1e}, alpha {alpha_error:.1e}, beta {beta_error:.1e}")
+assert mu_error < 1e-3 and alpha_error < 1e-3 and beta_error < 1e-3
