@@ -76,10 +76,10 @@ plt.tight_layout()
 plt.show()
 # -
 
-# Read the curves on the log scale. Beyond a few per cent the foam enters a long *plateau*
-# near 1 kPa (its cell walls buckle), then stiffens slowly as the cells close; the elastic
-# cushions, stiffer at small strain only by their E, keep climbing and carry several times the
-# foam's stress at 50 %. Confinement hardly matters for the foam (ν ≈ 0) but stiffens the
+# Read the curves on the log scale. At small strain the three cushions are alike
+# ($E_0$ = 15, 17 and 20 kPa). Beyond a few per cent the foam enters a long *plateau* near
+# 1 kPa (its cell walls buckle), then stiffens slowly as the cells close; the elastic cushions
+# keep climbing and carry about ten times the foam's stress at 50 %. Confinement hardly matters for the foam (ν ≈ 0) but stiffens the
 # elastic cushions (ν = 0.3) and, much more, the nearly incompressible muscle.
 #
 # The material-point driver `seatfem.materials.driver` calls a material exactly as an element

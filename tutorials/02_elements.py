@@ -60,14 +60,16 @@ fig.colorbar(image, ax=axes, shrink=0.8, label="N_a")
 plt.show()
 
 for element in (Tri3(), Quad4(), Tri6(), Quad9()):
-    N = element.shape_functions(np.random.default_rng(0).uniform(-0.5, 0.5, (50, 2)) * [1, 1])
+    N = element.shape_functions(np.random.default_rng(0).uniform(0.0, 0.5, (50, 2)))  # inside every cell
     print(f"{type(element).__name__:6s}: {element.n_nodes} nodes, "
           f"{len(element.quadrature_weights)} quadrature points, "
           f"max |Σ N_a − 1| = {np.abs(N.sum(axis=1) - 1).max():.1e}")
 # -
 
-# Quadratic shape functions go negative between nodes (the blue bands): that is allowed, and is
-# the reason quadratic elements need consistent, not "lumped by area", load vectors.
+# Quadratic shape functions go negative between nodes (the dark bands). That is allowed, but
+# it makes them awkward for explicit dynamics, which needs a lumped (diagonal) mass: the
+# row-sum lumping $m_a = \int \rho N_a\,dV$ of a six-node triangle gives its corner nodes
+# *zero* mass. The seat model therefore uses the linear `Tri3` and `Quad4R`.
 #
 # ## 2. The patch test
 #
