@@ -17,11 +17,15 @@ import time
 import matplotlib.pyplot as plt
 import numpy as np
 
+from seatfem.elements import Quad4R
 from seatfem.integrators.central_difference import CentralDifference
 from seatfem.integrators.newmark import HHT, Newmark
 from seatfem.integrators.solution import initial_state
 from seatfem.integrators.static import Static
 from seatfem.integrators.step_control import StepControl
+from seatfem.materials import LinearElastic
+from seatfem.mesh import rectangle
+from seatfem.model import Body, Dirichlet, Model, Ramp
 from seatfem.verification import integrator_theory as theory
 from seatfem.verification import integrators as vi
 from seatfem.verification import integrators_fe as vfe
@@ -190,6 +194,41 @@ for name, (end, wall) in runs.items():
 # * waves, impacts and vibration at high frequency need small steps anyway for accuracy, which
 #   removes the implicit advantage.
 #
+# The reverse case is a wave. The 1 m strip of tutorial 3 is pushed at its left end; central
+# difference at its stable step against HHT at ten and at forty times that step, both ending at
+# the same time. The implicit runs are stable, as promised, but a step much longer than the
+# time the wave needs to cross an element smears the front over many elements and fills its
+# wake with oscillations of the wrong period (section 2 at $\Delta t/T$ near 1): accuracy, not
+# stability, sets the step here, and then explicit is cheaper.
+
+# +
+cells, v0 = 100, 0.01
+c_d = vfe.dilatational_speed()
+
+
+def pushed_strip():
+    mesh = rectangle(1.0, 1.0 / cells, cells, 1, "quad4", part="strip")
+    body = Body(mesh, "strip", Quad4R(), LinearElastic(vfe.E, vfe.NU, vfe.RHO))
+    return Model(mesh, [body], gravity=(0.0, 0.0), dirichlet=[
+        Dirichlet(np.arange(mesh.n_points), 1), Dirichlet(mesh.node_sets["left"], 0, Ramp(0.0, 1.0, v0))])
+
+
+strip = pushed_strip()
+dt_explicit = 0.9 * strip.stable_time_step(np.zeros(strip.n_dof), strip.initial_state())
+duration = 40 * dt_explicit * math.ceil(0.6 / c_d / (40 * dt_explicit))
+bottom = strip.mesh.node_sets["bottom"][np.argsort(strip.mesh.points[strip.mesh.node_sets["bottom"], 0])]
+for label, integrator in (("central difference, Δt_stable", CentralDifference(time_step=dt_explicit)),
+                          ("HHT α = −0.05, 10 Δt_stable", HHT(step_control=vi.fixed_step(10 * dt_explicit))),
+                          ("HHT α = −0.05, 40 Δt_stable", HHT(step_control=vi.fixed_step(40 * dt_explicit)))):
+    end = integrator.advance(strip, initial_state(strip), duration)
+    v = strip.dofs.nodal_velocity(end.q, end.qdot)[bottom, 0]
+    plt.plot(strip.mesh.points[bottom, 0], v / v0, label=f"{label}: {end.increment} increments")
+plt.axvline(c_d * duration, color="k", ls=":", label="exact front")
+plt.xlabel("x (m)"); plt.ylabel("v_x / v0"); plt.legend(fontsize=8); plt.grid(alpha=0.3)
+plt.title("a wave: long implicit steps smear the front and distort the wake")
+plt.show()
+# -
+
 # The seat study uses both: an implicit settle under gravity (slow, seconds long) and the
 # vibration, whose 50 Hz content needs steps of a fraction of a millisecond, explicitly.
 #
