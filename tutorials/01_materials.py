@@ -270,7 +270,28 @@ plt.show()
 # the best, because the least-squares problem has several local minima; a good guess (quick
 # mode) converges from one start. The terms may come back in another order: the sum is the same.
 #
-# **The checked number.** The fit must give back the constants it was made from, to 0.1 %.
+# Real data carry scatter. With 2 % noise on every point the constants move by a few per cent
+# (β by 7 %) while the fitted curve stays within a few per cent of the truth (4 % at worst
+# here, twice the noise of one point): the *curve* is what the
+# data determine, and a fit is judged by its curve and by its Drucker ranges (checked above for
+# every fit), not by how "nice" its constants look.
+
+# +
+rng = np.random.default_rng(1)
+noisy_uniaxial = (e, uniaxial_data[1] * (1 + 0.02 * rng.standard_normal(e.size)))
+noisy_volumetric = (volumetric_data[0], volumetric_data[1] * (1 + 0.02 * rng.standard_normal(stretch.size)))
+with np.errstate(over="ignore", invalid="ignore"):
+    noisy = fit_hyperfoam(noisy_uniaxial, order=2, volumetric=noisy_volumetric, alpha0=(10.0, 1.0))
+print("from noisy data: mu", noisy.material.mu.round(1), " alpha", noisy.material.alpha.round(3),
+      " beta", noisy.material.beta.round(5))
+away_from_zero = np.abs(e_fine) > 0.02
+curve_error = np.abs(nominal_stress(noisy.material, "uniaxial", e_fine)
+                     / nominal_stress(truth, "uniaxial", e_fine) - 1)[away_from_zero].max()
+print(f"largest relative difference of the uniaxial curve from the truth: {curve_error:.1%}")
+# -
+
+# **The checked number.** From exact data the fit must give back the constants it was made
+# from, to 0.1 %.
 
 order = np.argsort(fit.material.alpha)[::-1]
 mu_error = np.abs(fit.material.mu[order] / np.asarray(truth.mu) - 1.0).max()
