@@ -56,9 +56,10 @@ for record in (vc.flat_pressure_is_penalty_times_penetration(), vc.penetration_i
 # $$p = \frac{\delta}{1/\varepsilon + H/E^*}, \qquad E^* = \frac{E}{1-\nu^2}$$
 #
 # (the block is held at its left side and free to expand to the right, floor fixed, no
-# friction). Node-to-segment contact passes this test only when the slave tributary lengths and
-# the master discretisation are consistent; here the floor has three times more, unaligned
-# segments.
+# friction). The floor is held fixed, so it is a rigid flat master here, and the pressure is
+# uniform whatever the floor's mesh. With a *deformable* master on a non-matching mesh a
+# one-pass node-to-segment contact passes the test only approximately (a classical result),
+# one reason for the symmetric two-pass variant `TwoPassContact`.
 
 # +
 E, NU, WIDTH, HEIGHT, DELTA = 1.0e6, 0.3, 1.0, 0.5, 1.0e-5
