@@ -4,7 +4,11 @@ import pytest
 
 from seatfem.materials import muscle, muscle_polynomial
 from seatfem.materials.stability import stable_ranges
-from seatfem.verification.materials import PROBLEMS, incompressible_limits, nearly_incompressible_muscle
+from seatfem.verification import drucker, prony
+from seatfem.verification.drucker import incompressible_limits, nearly_incompressible_muscle
+from seatfem.verification.materials import PROBLEMS as MATERIAL_PROBLEMS
+
+PROBLEMS = MATERIAL_PROBLEMS + prony.PROBLEMS + drucker.PROBLEMS
 
 
 @pytest.mark.parametrize("problem", PROBLEMS, ids=lambda p: p.__name__)

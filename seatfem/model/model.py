@@ -17,7 +17,6 @@ from dataclasses import dataclass
 from typing import Any, Sequence
 
 import numpy as np
-import scipy.sparse as sp
 
 from seatfem.contact.stiffness import penalty_time_step
 from seatfem.errors import InputError

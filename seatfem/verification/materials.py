@@ -3,7 +3,8 @@
 Each function takes no argument and returns a :class:`~seatfem.verification.record.Record`.
 References are written here independently of the material code: tensor forms of the Cauchy
 stress (eigen-decomposition or invariants of b), finite differences of stress and energy, the
-small-strain constants of the study's materials, the Prony relaxation function and complex modulus.
+small-strain constants of the study's materials. The Prony series and the muscle's Drucker band
+have modules of their own (:mod:`~seatfem.verification.prony`, :mod:`~seatfem.verification.drucker`).
 """
 
 from __future__ import annotations
@@ -14,7 +15,6 @@ from seatfem.materials import (Hyperfoam, LinearElastic, NeoHookean, Polynomial,
                                Viscoelastic, elastic15000, elastic20000, muscle, muscle_polynomial, saf6060)
 from seatfem.materials import driver
 from seatfem.materials.modes import mode_stretches, nominal_stress
-from seatfem.materials.stability import stable_ranges
 from seatfem.verification.record import Record
 
 # ---------------------------------------------------------------------------------------------
@@ -261,114 +261,6 @@ def hyperfoam_uniaxial_closed_form():
 
 
 # ---------------------------------------------------------------------------------------------
-# Prony viscoelasticity
-
-
-def prony_step_relaxation():
-    """Step strain (confined compression to λ = 0.5) on SAF 6060: σ(t)/σ(0⁺) follows g_R(t)."""
-    m = saf6060()
-    times = np.concatenate([np.linspace(0.0, 0.05, 51)[1:], np.linspace(0.05, 1.0, 40)[1:]])
-    h = driver.step_relaxation(m, np.diag([1.0, 0.5, 1.0]), np.concatenate([[0.0], times]))
-    ratio = h.cauchy[1:, 1, 1] / h.cauchy[0, 1, 1]
-    expected = m.relaxation(h.times[1:])
-    error = float(np.abs(ratio - expected).max())
-    return Record("prony_step_relaxation", error, 0.0, 1e-6, error=error,
-                  note="max |σ_yy(t)/σ_yy(0+) − g_R(t)|, t ≤ 1 s, finite strain (k_i = g_i)")
-
-
-def prony_complex_modulus():
-    """Harmonic simple shear: ``G*(ω)/G₀ = 1 − Σ g_i/(1 + iωτ_i)`` at four frequencies."""
-    m = Viscoelastic(NeoHookean(1e3, 1e4, 1.0), g=[0.3003, 0.1997], tau=[0.010014, 0.1002],
-                     moduli="instantaneous")
-    frequencies = np.array([0.5, 1.6, 5.0, 16.0])
-    storage, loss = driver.frequency_sweep(m, frequencies, steps_per_cycle=100)
-    expected = m.complex_modulus_ratio(2 * np.pi * frequencies)
-    error = float((np.abs((storage + 1j * loss) / m.shear_modulus - expected) / np.abs(expected)).max())
-    return Record("prony_complex_modulus", error, 0.0, 5e-3, error=error,
-                  note="max relative |G*/G0 − (1 − Σ g_i/(1 + iωτ_i))| at 0.5, 1.6, 5, 16 Hz, γ0 = 1e-5")
-
-
-def prony_second_order_rate():
-    """Observed order of accuracy in Δt of the recursive update for a smooth confined history."""
-    m = muscle()
-    period = 1.0
-
-    def final_stress(steps):
-        t = np.linspace(0.0, period, steps + 1)
-        h = driver.confined(m, 1.0 - 0.2 * np.sin(np.pi * t / period) ** 2, t)
-        return h.cauchy[-1, 1, 1], h.cauchy[steps // 2, 1, 1]
-
-    reference = np.array(final_stress(2560))
-    errors = [np.abs(np.array(final_stress(n)) - reference).max() for n in (20, 40, 80)]
-    rate = float(np.log2(errors[1] / errors[2]))
-    return Record("prony_second_order_rate", rate, 2.0, 0.1, error=abs(rate - 2.0),
-                  note=f"errors at Δt = T/20, T/40, T/80: {errors[0]:.3g}, {errors[1]:.3g}, {errors[2]:.3g} Pa "
-                       "vs T/2560; rate from the last two")
-
-
-# ---------------------------------------------------------------------------------------------
-# Drucker band of the muscle, incompressible limit
-
-
-def incompressible_limits(material: Polynomial, mode: str = "planar", tol: float = 1e-7) -> tuple[float, float]:
-    """Drucker limits (nominal strains) of the isochoric part of a polynomial at J = 1.
-
-    Written from the energy alone: with ``e₃ = −e₁ − e₂``, ``W(e₁, e₂)``; stability needs the
-    Hessian H = ∂²W/∂e_i∂e_j positive definite and ``(τ_a − τ_b)/(e_a − e_b) > 0``, where
-    ``τ_i − τ₃ = ∂W/∂e_i``. Derivatives by central differences (step 1e-4). Modes: uniaxial
-    (e, −e/2, −e/2), equibiaxial (e, e, −2e), planar (e, 0, −e).
-    """
-    def W(e1, e2):
-        b = np.exp(2 * np.array([e1, e2, -e1 - e2]))
-        x, y = b.sum() - 3, b[0] * b[1] + b[1] * b[2] + b[0] * b[2] - 3
-        return (material.C10 * x + material.C01 * y + material.C20 * x * x + material.C11 * x * y
-                + material.C02 * y * y)
-
-    def stable(strain):
-        e = np.log1p(strain)
-        e1, e2 = {"uniaxial": (e, -e / 2), "equibiaxial": (e, e), "planar": (e, 0.0)}[mode]
-        h = 1e-4
-        g = [(W(e1 + h, e2) - W(e1 - h, e2)) / (2 * h), (W(e1, e2 + h) - W(e1, e2 - h)) / (2 * h)]
-        H11 = (W(e1 + h, e2) - 2 * W(e1, e2) + W(e1 - h, e2)) / h**2
-        H22 = (W(e1, e2 + h) - 2 * W(e1, e2) + W(e1, e2 - h)) / h**2
-        H12 = (W(e1 + h, e2 + h) - W(e1 + h, e2 - h) - W(e1 - h, e2 + h) + W(e1 - h, e2 - h)) / (4 * h * h)
-        tau = np.array([g[0], g[1], 0.0])          # up to a common pressure
-        ee = np.array([e1, e2, -e1 - e2])
-        shear = all((tau[a] - tau[b]) / (ee[a] - ee[b]) > 0 for a, b in ((0, 1), (1, 2), (0, 2))
-                    if abs(ee[a] - ee[b]) > 1e-12)
-        return H11 > 0 and H11 * H22 - H12 * H12 > 0 and shear
-
-    limits = []
-    for outer in (-0.9, 9.0):
-        grid = np.geomspace(1e-4, abs(outer), 800) * np.sign(outer)
-        first = next((s for s in grid if not stable(s)), None)
-        if first is None:
-            limits.append(outer)
-            continue
-        a, b = 0.0, first
-        while abs(b - a) > tol:
-            a, b = ((a + b) / 2, b) if stable((a + b) / 2) else (a, (a + b) / 2)
-        limits.append((a + b) / 2)
-    return limits[0], limits[1]
-
-
-def nearly_incompressible_muscle() -> Polynomial:
-    """The muscle polynomial with D1 reduced 10⁵ times (K0/μ0 ≈ 10⁶)."""
-    m = muscle_polynomial()
-    return Polynomial(C10=m.C10, C01=m.C01, C20=m.C20, C11=m.C11, C02=m.C02, D1=m.D1 * 1e-5, density=1000.0)
-
-
-def muscle_drucker_planar_incompressible_limit():
-    """Planar Drucker limits of a nearly incompressible muscle equal the incompressible ones."""
-    planar = next(r for r in stable_ranges(nearly_incompressible_muscle()) if r.mode == "planar")
-    low, high = incompressible_limits(muscle_polynomial(), "planar")
-    error = max(abs(planar.lower - low), abs(planar.upper - high))
-    return Record("muscle_drucker_planar_incompressible_limit", planar.upper, high, 1e-3, error=error,
-                  note=f"planar range {planar.lower:+.4f} … {planar.upper:+.4f} vs incompressible "
-                       f"{low:+.4f} … {high:+.4f} (max abs difference of the limits)")
-
-
-# ---------------------------------------------------------------------------------------------
 # objectivity
 
 
@@ -396,5 +288,4 @@ def objectivity():
 PROBLEMS = [closed_form_stress_hyperfoam, closed_form_stress_polynomial, closed_form_stress_neohookean,
             closed_form_stress_hencky, closed_form_stress_svk, tangent_matches_finite_difference,
             stress_is_energy_derivative, hyperfoam_uniaxial_closed_form, *SMALL_STRAIN_PROBLEMS, instantaneous_shear_modulus_saf6060,
-            prony_step_relaxation, prony_complex_modulus, prony_second_order_rate,
-            muscle_drucker_planar_incompressible_limit, objectivity]
+            objectivity]
