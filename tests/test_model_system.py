@@ -199,7 +199,7 @@ def test_rigid_slave_nodes_take_the_rigid_mass_in_the_stable_step():
     top = mesh.node_sets["top"]
     plate = RigidBody("plate", top, point_mass_kg=1.0)
     contact = PenaltyContact(top, mesh.side_sets["bottom"], mesh.points, thickness=1.0, penalty=1e6,
-                             friction=0.0)
+                             friction=0.0, warn_penetration=False)  # only the step estimate matters
     model = Model(mesh, [body], rigid_bodies=[plate], contacts=[contact])
     dt = model.stable_time_step(np.zeros(model.n_dof), model.initial_state())
     dt_elements = body.stable_time_step(np.zeros((mesh.n_points, 2)), body.initial_state())
