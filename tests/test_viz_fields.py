@@ -54,6 +54,9 @@ keep("chart", render_pressure_chart(history, out / "chart.png", window_size=(480
 path, view = render_combined(frames[2], history, out / "combined.png", window_size=(900, 300))
 keep("combined", path, view)
 keep("gif", write_animation(frames, history, out / "cycle.gif", window_size=(600, 200), fps=5))
+from seatfem.viz.animation import mp4_available
+if mp4_available():
+    keep("mp4", write_animation(frames, history, out / "cycle.mp4", window_size=(600, 200), fps=5))
 result["n_frames"] = len(frames)
 print(json.dumps(result))
 """
@@ -151,6 +154,15 @@ def test_gif_has_every_frame(renders):
     assert frames.shape == (renders["n_frames"], 200, 600, 3)
     # the picture changes during the cycle: the cursor and the field move
     assert np.abs(frames[0].astype(float) - frames[-1].astype(float)).mean() > 0.5
+
+
+def test_mp4_has_every_frame(renders):
+    import imageio.v3 as iio
+
+    if "mp4" not in renders["renders"]:
+        pytest.skip("MP4 needs the imageio-ffmpeg package, not installed here")
+    frames = iio.imread(renders["renders"]["mp4"]["path"], index=None)
+    assert frames.shape == (renders["n_frames"], 200, 600, 3)
 
 
 

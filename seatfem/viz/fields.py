@@ -24,6 +24,7 @@ from seatfem.errors import InputError, check_range
 #: Part fill colours when the field is drawn on the surface only.
 PART_TINT = {"cushion": "#dbe8f4", "muscle": "#f6ddd3"}
 BONE_COLOUR = "#cfc9bb"
+MARKER_COLOUR = "#5b2a86"
 COLOUR_MAP = "turbo"
 #: Colour of values above the colour range (when a fixed ``clim`` clips the field).
 ABOVE_COLOUR = "#ff4fd8"
@@ -89,6 +90,23 @@ def _white_box(text_property) -> None:
     text_property.SetBackgroundOpacity(0.8)
 
 
+def _draw_markers(p, frame, names, scale: float, font_size: int, gap: float) -> None:
+    """At ``frame.marker(name, scale)`` for each name: a tick downwards starting ``gap`` (m)
+    below the point, and the name under it."""
+    if not names:
+        return
+    xy = np.array([frame.marker(name, scale) for name in names])
+    z = np.full(len(xy), 6e-4)
+    ends = np.stack([np.column_stack([xy[:, 0], xy[:, 1] - gap, z]),
+                     np.column_stack([xy[:, 0], xy[:, 1] - 2.5 * gap, z])], axis=1).reshape(-1, 3)
+    p.add_lines(ends, color=MARKER_COLOUR, width=3)
+    below = np.column_stack([xy[:, 0], xy[:, 1] - 2.8 * gap, z + 1e-4])
+    p.add_point_labels(below, list(names),
+                       show_points=False, font_size=font_size + 4, bold=True,
+                       text_color=MARKER_COLOUR, shape=None, always_visible=True,
+                       justification_horizontal="center", justification_vertical="top")
+
+
 def _polygon(points2: np.ndarray, z: float):
     import pyvista as pv
 
@@ -117,7 +135,8 @@ def _deformed_grid(frame, scale: float):
 def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
                clim: tuple[float, float] | None = None, zoom_it: bool = False,
                viewport: tuple[int, int, int, int] | None = None, show_edges: bool = True,
-               title: str | None = None, font_size: int | None = None) -> View:
+               title: str | None = None, font_size: int | None = None,
+               markers: tuple[str, ...] | None = None) -> View:
     """Draw ``field`` of ``frame`` into the active renderer of plotter ``p``.
 
     Parameters
@@ -133,14 +152,17 @@ def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
         Give the same range to frames that must compare. Values above it are drawn in
         :data:`ABOVE_COLOUR` (and the colour bar says so).
     zoom_it : bool
-        Frame the IT (``frame.marker("IT")``) ± :data:`IT_ZOOM_HALF_HEIGHT_M` instead of the
-        whole model.
+        Frame the IT (``frame.marker("IT")``) and the tissue and cushion under it, ±
+        :data:`IT_ZOOM_HALF_HEIGHT_M`, instead of the whole model.
     viewport : (int, int, int, int), optional
         (left, top, width, height) of this renderer in image pixels; default the whole window.
     title : str, optional
         Default ``"<field label> — <frame title>"``.
     font_size : int, optional
         Default :func:`font_size_for` the viewport.
+    markers : tuple of str, optional
+        Names of ``frame.markers`` to draw as labelled points; default: the sensors A, B, C
+        (those present) for a surface field, none otherwise.
 
     Returns
     -------
@@ -174,37 +196,26 @@ def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
         colouring["above_color"] = ABOVE_COLOUR
         bar["above_label"] = "above"
 
+    centre, half = _camera_frame(frame, scale, zoom_it, viewport)
+    band_px = max(4, viewport[3] // 60)
     grid = _deformed_grid(frame, scale)
-    parts = list(frame.mesh.parts)
     if is_cell or field == "displacement_m":
-        key = f"{label}"
-        if is_cell:
-            grid.cell_data[key] = np.asarray(values, dtype=float) * factor
-        else:
-            grid.point_data[key] = np.asarray(values, dtype=float) * factor
-        p.add_mesh(grid, scalars=key, show_edges=show_edges, edge_color="#5a5a5a", line_width=0.4,
+        data = grid.cell_data if is_cell else grid.point_data
+        data[label] = np.asarray(values, dtype=float) * factor
+        p.add_mesh(grid, scalars=label, show_edges=show_edges, edge_color="#5a5a5a", line_width=0.4,
                    interpolate_before_map=True, **colouring)
     else:
-        for index, part in enumerate(parts):
+        for index, part in enumerate(frame.mesh.parts):
             piece = grid.extract_cells(np.flatnonzero(grid.cell_data["part"] == index))
             p.add_mesh(piece, color=PART_TINT.get(part, "#eeeeee"), show_edges=show_edges,
                        edge_color="#b0b0b0", line_width=0.4, lighting=False)
         line = _surface_line(frame, field, scale)
         line.point_data[label] = line.point_data[field] * factor
-        p.add_mesh(line, scalars=label, line_width=max(4, viewport[3] // 60),
-                   render_lines_as_tubes=False, **colouring)
-    for index in range(len(parts)):
-        piece = grid.extract_cells(np.flatnonzero(grid.cell_data["part"] == index))
-        edges = piece.extract_surface(algorithm=None).extract_feature_edges(
-            boundary_edges=True, feature_edges=False, manifold_edges=False, non_manifold_edges=False)
-        edges.points[:, 2] = 2e-4
-        p.add_mesh(edges, color="black", line_width=1.6, lighting=False)
-    for polygon in frame.bone_outlines(scale).values():
-        face = _polygon(polygon, 4e-4)
-        p.add_mesh(face, color=BONE_COLOUR, lighting=False)
-        ring = np.vstack([polygon, polygon[:1]])
-        p.add_lines(np.column_stack([np.repeat(ring, 2, axis=0)[1:-1], np.full(2 * len(ring) - 2, 5e-4)]),
-                    color="black", width=1.6)
+        p.add_mesh(line, scalars=label, line_width=band_px, render_lines_as_tubes=False, **colouring)
+    _draw_outlines_and_bones(p, frame, grid, scale)
+    if markers is None:
+        markers = tuple(m for m in ("A", "B", "C") if m in frame.markers) if is_surface else ()
+    _draw_markers(p, frame, markers, scale, font_size, 2.0 * half / viewport[3] * band_px)
     name = frame.label(field)
     heading = p.add_text(title or f"{name[:1].upper()}{name[1:]} — {frame.title}",
                          position="upper_edge", font_size=font_size, color="black")
@@ -214,17 +225,6 @@ def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
         actor.SetDrawBackground(True)
         actor.GetBackgroundProperty().SetColor(1.0, 1.0, 1.0)
         actor.GetBackgroundProperty().SetOpacity(0.85)
-
-    points = frame.positions(scale)
-    if zoom_it:
-        centre = frame.marker("IT", scale)
-        half = IT_ZOOM_HALF_HEIGHT_M
-    else:
-        lo, hi = points.min(axis=0), points.max(axis=0)
-        width, height = hi - lo
-        aspect = viewport[2] / viewport[3]
-        half = 0.5 * max(height / 0.78, width / (0.96 * aspect))
-        centre = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2 - 0.05 * half])
     p.set_background("white")
     camera = p.camera
     camera.focal_point = (float(centre[0]), float(centre[1]), 0.0)
@@ -237,6 +237,35 @@ def draw_field(p, frame, field: str = "von_mises_Pa", *, scale: float = 1.0,
     colour_bar = (int(c0 + 0.25 * w) - 4, int(r0 + h * (1 - 0.03 - 0.07)) - 40, int(0.5 * w) + 8,
                   int(0.07 * h) + 44)
     return View((float(centre[0]), float(centre[1])), float(half), viewport, colour_bar)
+
+
+def _camera_frame(frame, scale: float, zoom_it: bool, viewport) -> tuple[np.ndarray, float]:
+    """Centre (2,) and half height (m) of the view: ± :data:`IT_ZOOM_HALF_HEIGHT_M` round a
+    point 0.35 of that below the IT (so the tissue under it and the cushion top show), or the
+    whole deformed model with room for the title and the colour bar."""
+    if zoom_it:
+        half = IT_ZOOM_HALF_HEIGHT_M
+        return frame.marker("IT", scale) - np.array([0.0, 0.35 * half]), half
+    points = frame.positions(scale)
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    width, height = hi - lo
+    half = 0.5 * max(height / 0.78, width / (0.96 * viewport[2] / viewport[3]))
+    return np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2 - 0.05 * half]), half
+
+
+def _draw_outlines_and_bones(p, frame, grid, scale: float) -> None:
+    """Black outline of every part and the bones as grey polygons with a black rim."""
+    for index in range(len(frame.mesh.parts)):
+        piece = grid.extract_cells(np.flatnonzero(grid.cell_data["part"] == index))
+        edges = piece.extract_surface(algorithm=None).extract_feature_edges(
+            boundary_edges=True, feature_edges=False, manifold_edges=False, non_manifold_edges=False)
+        edges.points[:, 2] = 2e-4
+        p.add_mesh(edges, color="black", line_width=1.6, lighting=False)
+    for polygon in frame.bone_outlines(scale).values():
+        p.add_mesh(_polygon(polygon, 4e-4), color=BONE_COLOUR, lighting=False)
+        ring = np.vstack([polygon, polygon[:1]])
+        p.add_lines(np.column_stack([np.repeat(ring, 2, axis=0)[1:-1], np.full(2 * len(ring) - 2, 5e-4)]),
+                    color="black", width=1.6)
 
 
 def render_field(frame, path: str | Path, field: str = "von_mises_Pa", *,

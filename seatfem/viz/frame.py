@@ -137,6 +137,19 @@ def rigid_outlines(seat, q: np.ndarray) -> dict[str, np.ndarray]:
             for name, body in (("it", seat.it), ("femur", seat.femur))}
 
 
+def _sensor_markers(seat, top_nodes: np.ndarray, x: np.ndarray) -> dict[str, np.ndarray]:
+    """Sensors A, B, C at their fixed x on the cushion top: rows (reference, current) (2, 2),
+    the heights interpolated along the top nodes ordered by x."""
+    reference = seat.mesh.points[top_nodes]
+    ref_order, cur_order = np.argsort(reference[:, 0]), np.argsort(x[top_nodes, 0])
+    out = {}
+    for name, x_s in seat.scene.sensor_x.items():
+        y_ref = np.interp(x_s, *reference[ref_order].T)
+        y_cur = np.interp(x_s, *x[top_nodes][cur_order].T)
+        out[name] = np.array([[x_s, y_ref], [x_s, y_cur]])
+    return out
+
+
 def seat_frame(seat, state, title: str = "") -> FieldFrame:
     """A frame of the seat scene at ``state``.
 
@@ -154,7 +167,8 @@ def seat_frame(seat, state, title: str = "") -> FieldFrame:
     FieldFrame
         Cell field ``"von_mises_Pa"`` (both bodies, from ``Body.von_mises``), surface field
         ``"contact_pressure_Pa"`` on the cushion-top nodes (from ``contact.report``), the bone
-        outlines and the IT centre marker.
+        outlines, and the markers ``"IT"`` (its centre) and ``"A"``, ``"B"``, ``"C"`` (the
+        pressure sensors on the cushion top).
     """
     solution = getattr(state, "solution", state)
     model, q, system_state = seat.model, solution.q, solution.system_state
@@ -165,13 +179,15 @@ def seat_frame(seat, state, title: str = "") -> FieldFrame:
     contact_state = system_state.contacts[model.contacts.index(seat.contact)]
     report = seat.contact.report(model.current_positions(q), contact_state)
     it_centre = np.asarray(seat.scene.it_centre, dtype=float)
+    markers = {"IT": np.array([it_centre, rigid_motion(seat, q, seat.it, it_centre[None])[0]])}
+    markers.update(_sensor_markers(seat, report.slave_nodes, seat.mesh.points + u))
     name = getattr(seat.cushion, "label", str(seat.cushion))
     return FieldFrame(seat.mesh, u, cell_fields={"von_mises_Pa": mises},
                       surface_nodes=report.slave_nodes, surface_fields={"contact_pressure_Pa": report.pressure},
                       bones=rigid_outlines(seat, q), bones_reference=bone_polygons(seat.scene, n=96),
                       time=float(solution.time),
                       title=title or f"{name}, t = {solution.time:.3f} s", labels=dict(SEAT_LABELS),
-                      markers={"IT": np.array([it_centre, rigid_motion(seat, q, seat.it, it_centre[None])[0]])})
+                      markers=markers)
 
 
 def _meshio_of(frame: FieldFrame):
