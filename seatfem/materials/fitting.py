@@ -103,7 +103,8 @@ def fit_hyperfoam(uniaxial, order: int = 2, planar=None, volumetric=None, poisso
     best = None
     for alpha in starts:
         p0 = np.concatenate([np.full(order, np.log(scale / order)), alpha, [beta0] if fit_beta else []])
-        result = least_squares(residuals, p0, x_scale="jac")
+        with np.errstate(over="ignore", invalid="ignore"):   # trial α far from the data overflow λ^α
+            result = least_squares(residuals, p0, x_scale="jac")
         if best is None or result.cost < best.cost:
             best = result
     return _finish(make, best)

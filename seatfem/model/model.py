@@ -220,8 +220,10 @@ class Model:
 
         See :func:`seatfem.contact.stiffness.penalty_time_step`; the master mass is taken as the
         mean lumped mass of the contact's master nodes. A node of a rigid body moves with the
-        whole body's mass.
+        whole body's mass. ``state=None`` means the initial state.
         """
+        if state is None:
+            state = self.initial_state()
         u = self.dofs.nodal(q)
         dt = min(body.stable_time_step(u, s) for body, s in zip(self.bodies, state.bodies))
         for contact in self.contacts:
