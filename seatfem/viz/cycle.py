@@ -58,3 +58,27 @@ def record_cycle(seat, settled, *, cycles: float = 1.0, frames_per_cycle: int = 
                                output_interval=period / frames_per_cycle)],
              on_output=take, quiet=quiet).run(start=start)
     return frames, PressureHistory.from_readings([f.time for f in frames], readings)
+
+
+def cycle_animation(out_dir, quick: bool = False, cushion: str = "saf6060",
+                    frequency_hz: float = 20.0, field: str = "von_mises_Pa"):
+    """Settle the scene on ``cushion``, record one period at ``frequency_hz`` (20 frames; 12
+    when ``quick``, on the coarse mesh) and write ``vibration_<cushion>_<f>hz.gif`` to
+    ``out_dir``: the field beside the sensor pressures with the moving time cursor. Returns
+    the path."""
+    import warnings
+    from pathlib import Path
+
+    from seatfem.study import build_seat_model
+    from seatfem.study.settle import settle
+    from seatfem.viz.animation import write_animation
+
+    seat = build_seat_model(cushion=cushion, frequency_hz=frequency_hz,
+                            mesh_size=0.03 if quick else None)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        settled = settle(seat)
+    frames, history = record_cycle(seat, settled, frames_per_cycle=12 if quick else 20)
+    path = Path(out_dir) / f"vibration_{seat.cushion.value}_{frequency_hz:g}hz.gif"
+    # the last frame repeats the first period's start: left out of the looping GIF
+    return write_animation(frames[:-1], history, path, field, fps=8.0, show_edges=False)

@@ -17,8 +17,6 @@ from __future__ import annotations
 import warnings
 from pathlib import Path
 
-import numpy as np
-
 #: Element size of the quick figures, m.
 QUICK_MESH_SIZE_M = 0.03
 WINDOW_SIZE = (1600, 1200)
@@ -47,17 +45,6 @@ def settled_frames(quick: bool) -> dict:
 MISES_PERCENTILE = 99.0
 
 
-def _mises_range(frames) -> tuple[float, float]:
-    values = np.concatenate([f.cell_fields["von_mises_Pa"] for f in frames])
-    return 0.0, float(np.percentile(values[np.isfinite(values)], MISES_PERCENTILE))
-
-
-def _top_range(frames, field: str) -> tuple[float, float]:
-    from seatfem.viz.animation import shared_range
-
-    return shared_range(list(frames), field)
-
-
 def _two_views(frame, path: Path, field: str, clim) -> Path:
     """Whole scene (top) and the IT region enlarged (bottom) in one off-screen picture."""
     from seatfem.viz.fields import draw_field
@@ -84,12 +71,13 @@ def settled_field_figures(out_dir: str | Path, quick: bool = False) -> list[Path
     """Write the settled von Mises and contact-pressure figures of the three cushions to
     ``out_dir``; returns their paths (mises first, then pressure, cushions in
     :class:`~seatfem.study.Cushion` order)."""
+    from seatfem.viz.animation import shared_range
     from seatfem.viz.fields import render_field
 
     out = Path(out_dir)
     frames = settled_frames(quick)
-    mises_range = _mises_range(frames.values())
-    pressure_range = _top_range(frames.values(), "contact_pressure_Pa")
+    mises_range = shared_range(frames.values(), "von_mises_Pa", MISES_PERCENTILE)
+    pressure_range = shared_range(frames.values(), "contact_pressure_Pa")
     paths = [_two_views(frame, out / f"settled_mises_{cushion.value}.png", "von_mises_Pa", mises_range)
              for cushion, frame in frames.items()]
     for cushion, frame in frames.items():
