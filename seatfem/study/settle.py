@@ -31,7 +31,10 @@ speed) is the quasi-static limit of the physical fall, without the bounces of a 
 ``"explicit"`` — the reference: the body falls through the gap and the run goes on with central
 differences for ``duration`` seconds (mass scaling to ``mass_scaling_step`` if given). It is the
 physical settle, far too slow at the default mesh (see ``bench/seat_settle.py``), and serves to
-verify the quasi-static one on a coarse mesh.
+verify the quasi-static one on a coarse mesh (``bench/seat_settle_reference.py``). Without
+friction the equilibrium is unique and both methods must end in the same state; with friction
+they may differ, because a drop that bounces lets the contact slip back and forth while a steady
+lowering does not.
 """
 
 from __future__ import annotations
