@@ -58,6 +58,22 @@ from seatfem.viz.animation import mp4_available
 if mp4_available():
     keep("mp4", write_animation(frames, history, out / "cycle.mp4", window_size=(600, 200), fps=5))
 result["n_frames"] = len(frames)
+
+# a block with one hot cell at a known place: locates the cell through the View mapping
+from seatfem.mesh import rectangle
+from seatfem.viz.frame import FieldFrame
+block = rectangle(0.4, 0.1, 20, 5)
+values = np.full(block.n_cells, 1000.0)
+hot = 63                                   # row 3, column 3 of the 20 x 5 cells
+values[hot] = 5000.0
+block_frame = FieldFrame(block, np.zeros((block.n_points, 2)), cell_fields={"von_mises_Pa": values},
+                         title="block")
+path, view = render_field(block_frame, out / "block.png", window_size=(800, 400), show_edges=False)
+keep("block", path, view)
+result["block_hot_centroid"] = block.centroids()[hot].tolist()
+path, view = render_field(block_frame, out / "block_clipped.png", window_size=(800, 400),
+                          show_edges=False, clim=(0.0, 2000.0))
+keep("block_clipped", path, view)
 print(json.dumps(result))
 """
 
@@ -91,6 +107,7 @@ def test_vtk_stays_quiet(renders):
 
 
 @pytest.mark.parametrize("name, size", [("mises", (640, 320)), ("mises_zoom", (640, 320)),
+                                        ("block", (800, 400)),
                                         ("pressure", (640, 320)), ("displacement", (640, 320)),
                                         ("chart", (480, 300)), ("combined", (900, 300))])
 def test_render_is_non_blank_png_of_requested_size(renders, name, size):
@@ -120,12 +137,9 @@ def test_hottest_von_mises_lies_at_the_it(renders, name):
     # The IT carries 27 kg into the tissue: the muscle round it is the most strained. The
     # hottest pixels must lie within 8 mm of the IT surface (the coarse mesh's elements there
     # are ~5 mm), located through the camera's known world-to-pixel mapping.
-    from seatfem.viz.fields import View
-
     render = renders["renders"][name]
     info = render["view"]
-    view = View(tuple(info["centre"]), info["half_height"], tuple(info["viewport"]),
-                tuple(info["colour_bar"]))
+    view = view_of(info)
     hot = hottest_pixels(image(render["path"]), info)
     assert len(hot) >= 4, "no pixel of the colour map's top colour"
     centre = view.to_pixel(np.array(renders["it"]))[0]
@@ -133,6 +147,42 @@ def test_hottest_von_mises_lies_at_the_it(renders, name):
     surface_mm = mm - 1e3 * renders["it_radius"]
     assert np.median(surface_mm) < 8.0, np.percentile(surface_mm, [0, 50, 100])
     assert np.max(surface_mm) < 12.0
+
+
+def view_of(info):
+    from seatfem.viz.fields import View
+
+    return View(tuple(info["centre"]), info["half_height"], tuple(info["viewport"]),
+                tuple(info["colour_bar"]))
+
+
+def test_view_mapping_finds_a_known_hot_cell(renders):
+    # one 20 mm × 20 mm cell at 5 kPa in a 1 kPa block: its pixels' centre must map to the
+    # cell's centroid within 1 mm (2 pixels at this zoom) and their extent to its 20 mm
+    render = renders["renders"]["block"]
+    view = view_of(render["view"])
+    hot = hottest_pixels(image(render["path"]), render["view"])
+    centre = view.to_pixel(np.array(renders["block_hot_centroid"]))[0]
+    error_mm = 1e3 * view.metres_per_pixel() * np.linalg.norm(hot.mean(axis=0) - centre)
+    assert error_mm < 1.0
+    extent_mm = 1e3 * view.metres_per_pixel() * (hot.max(axis=0) - hot.min(axis=0) + 1)
+    assert extent_mm == pytest.approx([20.0, 20.0], abs=1.5)
+
+
+def test_values_above_a_fixed_range_get_the_above_colour(renders):
+    from matplotlib.colors import to_rgb
+
+    from seatfem.viz.fields import ABOVE_COLOUR
+
+    render = renders["renders"]["block_clipped"]
+    img = image(render["path"])
+    above = np.linalg.norm(img - 255.0 * np.array(to_rgb(ABOVE_COLOUR)), axis=-1) < 10.0
+    c0, r0, w, h = render["view"]["colour_bar"]
+    inside = above.copy()
+    inside[r0: r0 + h, c0: c0 + w] = False
+    view = view_of(render["view"])
+    area_mm2 = inside.sum() * (1e3 * view.metres_per_pixel()) ** 2
+    assert area_mm2 == pytest.approx(400.0, rel=0.1)        # the hot cell only, 20 mm × 20 mm
 
 
 def test_combined_frame_has_field_left_and_chart_right(renders):
