@@ -92,7 +92,9 @@ def pressure_chart(history: PressureHistory, cursor_time: float | None = None, *
             chart.scatter([cursor_time], [value * _KPA], color=colour, size=11, style="o")
     chart.x_range = [float(history.time[0]), float(history.time[-1])]
     chart.y_range = [0.0, top * _KPA]
-    chart.title = title
+    chart.title = title if cursor_time is None else f"{title}, t = {cursor_time:.4f} s"
+    chart.GetTitleProperties().SetFontSize(font_size + 4)
+    chart.GetTitleProperties().SetColor(0.0, 0.0, 0.0)
     chart.legend_visible = True
     chart.grid = True
     chart.background_color = "white"
