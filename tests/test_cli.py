@@ -16,12 +16,13 @@ def run_cli(*args):
 
 def test_figures_writes_every_figure_and_the_index(tmp_path):
     assert main(["figures", "--quick", "--out", str(tmp_path)]) == 0
-    for figure in FIGURES:
-        png = tmp_path / figure.file
-        assert png.stat().st_size > 10_000, figure.file
-        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    names = [name for group in FIGURES for name in group.files]
+    for name in names:
+        data = (tmp_path / name).read_bytes()
+        assert len(data) > 10_000, name
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" if name.endswith(".png") else data[:6] == b"GIF89a"
     index = (tmp_path / "README.md").read_text()
-    assert all(f"`{f.file}`" in index for f in FIGURES)
+    assert all(f"`{name}`" in index for name in names)
     assert "--quick" in index
 
 
