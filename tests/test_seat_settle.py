@@ -103,3 +103,25 @@ def test_explicit_step_from_the_settled_state_stays_at_rest(settled):
     assert final.energy.kinetic < 1e-9 * seat.weight_N * seat.scene.gap_m
     assert abs(after.it_displacement_y_m - reading.it_displacement_y_m) < 1e-7
     assert after.pressure_B_Pa == pytest.approx(reading.pressure_B_Pa, rel=1e-5)
+
+
+@pytest.mark.slow
+def test_quasi_static_settle_matches_the_explicit_drop_without_friction():
+    # without friction the settled state is unique, so the dynamic drop (central differences,
+    # mass-scaled to 1e-4 s, below the penalty's own limit) must end where the quasi-static
+    # settle ends; 6 s leave e^(-6/1.6) ≈ 2 % of the muscle's creep, about 1e-3 of u_IT
+    from dataclasses import replace
+
+    from seatfem.scene import PaperScene
+
+    scene = replace(PaperScene(), friction=0.0, settle_time_s=6.0)
+    seat = build_seat_model(scene=scene, cushion="elastic20000", mesh_size=0.03)
+    sensors = SeatSensors(seat)
+    readings = []
+    for method, options in (("quasi-static", {}), ("explicit", {"mass_scaling_step": 1e-4})):
+        state = settle(seat, method, **options).solution
+        readings.append(sensors.read(state.q, state.system_state, time=state.time))
+    quasi, explicit = readings
+    assert quasi.it_displacement_y_m == pytest.approx(explicit.it_displacement_y_m, rel=5e-3)
+    assert quasi.pressure_B_Pa == pytest.approx(explicit.pressure_B_Pa, rel=5e-3)
+    assert quasi.contact_force_N == pytest.approx(explicit.contact_force_N, rel=5e-3)
