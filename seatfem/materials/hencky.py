@@ -8,39 +8,18 @@ use it. ``θ_ab = 2G (e_a − e_b)/(λ_a² − λ_b²) = 2G / (λ_b² · expm1(2
 
 from __future__ import annotations
 
-from seatfem.errors import check_range
-from seatfem.materials.hyperelastic import Hyperelastic
+from seatfem.materials.isotropic import IsotropicElastic
 from seatfem.materials.kinematics import PAIRS, expm1_over
 from seatfem.materials.principal import PrincipalResponse
 
 
-def lame_constants(E: float, nu: float) -> tuple[float, float]:
-    """Return ``(λ, G)`` = ``(Eν/((1 + ν)(1 − 2ν)), E/(2(1 + ν)))`` in Pa, after checking E and ν."""
-    E = check_range("E", E, 0.0, low_open=True)
-    nu = check_range("nu", nu, -1.0, 0.5, low_open=True, high_open=True)
-    return E * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)), E / (2.0 * (1.0 + nu))
-
-
-class LinearElastic(Hyperelastic):
+class LinearElastic(IsotropicElastic):
     """Hencky material with Young's modulus ``E`` (Pa), Poisson's ratio ``nu`` and ``density`` (kg/m³).
 
     >>> m = LinearElastic(E=20e3, nu=0.3, density=60.0)
     >>> round(m.shear_modulus, 3), round(m.youngs_modulus, 6)
     (7692.308, 20000.0)
     """
-
-    def __init__(self, E: float, nu: float, density: float):
-        super().__init__(density)
-        self.lame, self.G = lame_constants(E, nu)
-        self.E, self.nu = float(E), float(nu)
-
-    @property
-    def shear_modulus(self) -> float:
-        return self.G
-
-    @property
-    def bulk_modulus(self) -> float:
-        return self.lame + 2.0 * self.G / 3.0
 
     def principal_response(self, lam, log_lam, J, log_J, *, pairs=PAIRS, tangent=False):
         two_g, volume = 2.0 * self.G, self.lame * log_J

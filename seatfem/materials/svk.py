@@ -11,27 +11,13 @@ back to zero as λ → 0, so a compressed element softens and can collapse. Use 
 
 from __future__ import annotations
 
-from seatfem.materials.hencky import lame_constants
-from seatfem.materials.hyperelastic import Hyperelastic
+from seatfem.materials.isotropic import IsotropicElastic
 from seatfem.materials.kinematics import PAIRS
 from seatfem.materials.principal import PrincipalResponse
 
 
-class SaintVenantKirchhoff(Hyperelastic):
+class SaintVenantKirchhoff(IsotropicElastic):
     """SVK material with Young's modulus ``E`` (Pa), Poisson's ratio ``nu``, ``density`` (kg/m³)."""
-
-    def __init__(self, E: float, nu: float, density: float):
-        super().__init__(density)
-        self.lame, self.G = lame_constants(E, nu)
-        self.E, self.nu = float(E), float(nu)
-
-    @property
-    def shear_modulus(self) -> float:
-        return self.G
-
-    @property
-    def bulk_modulus(self) -> float:
-        return self.lame + 2.0 * self.G / 3.0
 
     def principal_response(self, lam, log_lam, J, log_J, *, pairs=PAIRS, tangent=False):
         beta = tuple(x * x for x in lam)
