@@ -296,13 +296,15 @@ class _Vibration:
                                     time=solution.time)
         self.rows.append(history_row("vibration", solution, reading))
         sizes = self.step_sizes
-        sizes["min_s"] = min(sizes["min_s"], solution.time_step)
-        sizes["max_s"] = max(sizes["max_s"], solution.time_step)
         sizes["increments"] = solution.increment - self.rows[0]["increment"]
+        chunk_end = solution.time >= self.chunk_end(self.chunks_done + 1) - 1e-9 * self.chunk
+        if not chunk_end:          # a chunk's last increment is cut to land on its end
+            sizes["min_s"] = min(sizes["min_s"], solution.time_step)
+            sizes["max_s"] = max(sizes["max_s"], solution.time_step)
         n_vibration = len(self.rows) - 1
         if n_vibration % (self.sampling.outputs_per_cycle // self.sampling.frames_per_cycle) == 0:
             self.frames.add(_frame(self.seat, solution, f"t = {solution.time:.4f} s"))
-        if solution.time >= self.chunk_end(self.chunks_done + 1) - 1e-9 * self.chunk:
+        if chunk_end:
             self.chunks_done += 1
             wall = clock.perf_counter() - self.last_checkpoint
             if (self.chunks_done % self.sampling.chunks_per_cycle == 0
