@@ -26,9 +26,8 @@ from seatfem.elements import Element, Quad4R
 from seatfem.errors import check_range
 from seatfem.model.bulk_viscosity import BulkViscosity
 from seatfem.model.hourglass import HourglassControl
-from seatfem.model.element_kernels import (component_major, corner_areas,
-                                           deformation_gradient, gather, nodal_forces,
-                                           nodal_gradient)
+from seatfem.model.element_kernels import (component_major, corner_areas, element_major,
+                                           gather, gather_index, nodal_forces, nodal_gradient)
 from seatfem.model.kinematics import (check_orientation, gradient_operator, inv2,
                                       reference_geometry)
 from seatfem.model.scatter import Scatter
@@ -52,6 +51,10 @@ class BodyState:
         Power dissipated by the viscous hourglass form, W.
     bulk_viscosity_power : float
         Power dissipated by bulk viscosity, W.
+    wave_speed : (n_qp, n_el) or None
+        Dilatational wave speed (m/s) the bulk viscosity used, kept for the next calls.
+    wave_speed_age : int
+        Force calls since ``wave_speed`` was evaluated (see :class:`BulkViscosity`).
     """
 
     material: Any
@@ -59,6 +62,8 @@ class BodyState:
     hourglass_energy: float = 0.0
     hourglass_power: float = 0.0
     bulk_viscosity_power: float = 0.0
+    wave_speed: np.ndarray | None = None
+    wave_speed_age: int = 0
 
 
 class Body:
@@ -100,11 +105,17 @@ class Body:
                                       self.thickness, first_element=self.first_element, part=part)
         self.gradients, self.volumes = geometry.gradients, geometry.volumes
         # component-major copies for the hot path (see element_kernels)
-        self._cells_t = np.ascontiguousarray(self.cells.T)                 # (n_en, n_el)
+        self._gather_index = gather_index(np.ascontiguousarray(self.cells.T))  # (2, n_en, n_el)
         self._gradients_t = component_major(self.gradients)               # (2, n_qp, n_en, n_el)
         self._volumes_t = component_major(self.volumes)                   # (n_qp, n_el)
         self._reference_t = component_major(self.reference)               # (2, n_en, n_el)
         self._operator = None                                             # B, built on first use
+        # work arrays of the force path, reused from call to call (they never leave the body)
+        n_qp, n_en = self.volumes.shape[1], self.cells.shape[1]
+        self._grad_buffer = np.empty((2, 2, n_qp, self.n_elements))      # F, then Ḟ
+        self._rate_buffer = np.empty((2, 2, n_qp, self.n_elements))
+        self._stress_buffer = np.empty((2, 2, n_qp, self.n_elements))    # dV P
+        self._force_buffer = np.empty((2, n_en, self.n_elements))        # element forces
         self._zero_rate = np.zeros(len(self.cells))
         self.scatter = Scatter(self.cells, self.n_points)
         self.density = float(material.density)
@@ -135,71 +146,92 @@ class Body:
 
     # ----------------------------------------------------------------------------- kinematics
     def _kinematics(self, u: np.ndarray):
-        """``u_t (2, n_en, n_el)``, ``F (n_el, n_qp, 3, 3)`` with its view ``Ft (3, 3, n_qp,
-        n_el)``, and ``J (n_qp, n_el)``; NumericalFailure if an element is inverted."""
-        u_t = gather(u, self._cells_t)
-        F, Ft = deformation_gradient(self._gradients_t, u_t)
-        J = Ft[0, 0] * Ft[1, 1] - Ft[0, 1] * Ft[1, 0]
+        """``u_t (2, n_en, n_el)``, ``F (n_el, n_qp, 3, 3)``, its in-plane block component-major
+        ``F2 (2, 2, n_qp, n_el)`` (a work array of the body: do not keep it) and ``J (n_qp,
+        n_el)``; NumericalFailure if an element is inverted."""
+        u_t = gather(u, self._gather_index)
+        F2 = nodal_gradient(self._gradients_t, u_t, out=self._grad_buffer)
+        F2[0, 0] += 1.0
+        F2[1, 1] += 1.0
+        J = F2[0, 0] * F2[1, 1] - F2[0, 1] * F2[1, 0]
         check_orientation(J.T, self.first_element, self.part)
         if self.element.cell_type == "quad4":                        # corners too (Quad4R)
             corner = corner_areas(self._reference_t + u_t)
             check_orientation(corner.T, self.first_element, self.part, "corner area")
-        return u_t, F, Ft, J
+        return u_t, element_major(F2), F2, J
 
-    def _lengths(self, x: np.ndarray) -> np.ndarray:
-        """Characteristic element length ``L_e = c_d Δt_e`` (n_el,) in the configuration ``x``
-        ``(n_el, n_en, 2)``."""
+    def _lengths(self, x_t: np.ndarray) -> np.ndarray:
+        """Characteristic element length ``L_e = c_d Δt_e`` (n_el,) in the configuration
+        ``x_t (2, n_en, n_el)``."""
         if self.element.time_step_formula == "quad4":
-            return quad_time_steps(x, 1.0)
+            return quad_time_steps(x_t, 1.0)
         if self.element.time_step_formula == "tri3":
-            return triangle_time_steps(x, 1.0)
+            return triangle_time_steps(x_t, 1.0)
         area = self.volumes.sum(axis=1) / self.thickness
         return np.sqrt(area) / 2.0
 
-    def _bulk_viscous(self, u_t, v_t, F, Ft, J, mat_state, with_damping):
-        """Bulk-viscous ``dV · P = dV · p cof F`` ``(2, 2, n_qp, n_el)``, element-mean rate
-        ``(n_el,)``, power (W) and, ``with_damping``, the element damping matrices.
-
-        ``ε̇_vol = tr(Ḟ F⁻¹) = (Ḟ : cof F) / J`` with ``cof F = J F⁻ᵀ`` — no inverse needed.
-        """
-        Fd = nodal_gradient(self._gradients_t, v_t)                        # Ḟ (2, 2, n_qp, n_el)
-        cof = np.stack([np.stack([Ft[1, 1], -Ft[1, 0]]), np.stack([-Ft[0, 1], Ft[0, 0]])])
-        rate = (Fd * cof).sum(axis=(0, 1)) / J                             # (n_qp, n_el)
+    def _wave_speed(self, F, mat_state, state: BodyState) -> tuple[np.ndarray, int]:
+        """``c_d (n_qp, n_el)`` for the bulk viscosity and its age: the state's, or freshly
+        evaluated every ``wave_speed_interval`` calls."""
+        age = state.wave_speed_age + 1
+        if state.wave_speed is not None and age < self.bulk_viscosity.wave_speed_interval:
+            return state.wave_speed, age
         modulus = self.material.dilatational_modulus(F, mat_state).T
-        wave = np.sqrt(modulus / self.density)
-        x = np.moveaxis(self._reference_t + u_t, (0, 1, 2), (2, 1, 0))     # (n_el, n_en, 2)
-        length = self._lengths(x)
+        return np.sqrt(modulus / self.density), 0
+
+    def _bulk_viscous(self, stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping):
+        """Add the bulk-viscous ``dV · P = dV · p cof F`` into ``stress_volume (2, 2, n_qp,
+        n_el)``; return the element-mean rate ``(n_el,)``, the power (W), with_damping the
+        element damping matrices, and the wave speed with its age.
+
+        ``ε̇_vol = tr(Ḟ F⁻¹) = (Ḟ : cof F) / J`` with ``cof F = [[F₂₂, −F₂₁], [−F₁₂, F₁₁]]``
+        — no inverse needed.
+        """
+        Fd = nodal_gradient(self._gradients_t, v_t, out=self._rate_buffer)   # Ḟ (2, 2, q, e)
+        rate = Fd[0, 0] * F2[1, 1]
+        rate -= Fd[0, 1] * F2[1, 0]
+        rate -= Fd[1, 0] * F2[0, 1]
+        rate += Fd[1, 1] * F2[0, 0]
+        rate /= J                                                          # (n_qp, n_el)
+        wave, age = self._wave_speed(F, mat_state, state)
+        length = self._lengths(self._reference_t + u_t)
         bv = self.bulk_viscosity
         p = bv.pressure(rate, self.density, wave, length)
-        JdV = J * self._volumes_t
-        power = float(np.einsum("qe,qe->", p * rate, JdV))     # no BLAS call on the hot path
+        pdV = p * self._volumes_t
+        stress_volume[0, 0] += pdV * F2[1, 1]
+        stress_volume[0, 1] -= pdV * F2[1, 0]
+        stress_volume[1, 0] -= pdV * F2[0, 1]
+        stress_volume[1, 1] += pdV * F2[0, 0]
+        power = float(np.einsum("qe,qe,qe->", pdV, rate, J))   # no BLAS call on the hot path
         C = None
         if with_damping:
+            JdV = J * self._volumes_t
             slope = (bv.pressure_slope(rate, self.density, wave, length) * JdV).T   # (n_el, n_qp)
+            cof = np.stack([np.stack([F2[1, 1], -F2[1, 0]]), np.stack([-F2[0, 1], F2[0, 0]])])
             inv_t = np.moveaxis(cof / J, (0, 1, 2, 3), (3, 2, 1, 0))        # F⁻¹ (n_el, n_qp, 2, 2)
             current = self.gradients @ inv_t                                # ∂N_a/∂x_j
             C = np.einsum("eqai,eqbk,eq->eaibk", current, current, slope, optimize=True)
             C = C.reshape(self.n_elements, 2 * self.element.n_nodes, -1)
-        return (p * self._volumes_t) * cof, rate.mean(axis=0), power, C
+        return rate.mean(axis=0), power, C, wave, age
 
-    def _forces(self, u_t, v_t, F, Ft, J, P, mat_state, with_damping=False):
-        """Component-major element forces ``(2, n_en, n_el)``, optional damping matrices
-        ``(n_el, 2 n_en, 2 n_en)`` and the trial state."""
-        stress_volume = P.transpose(2, 3, 1, 0)[:2, :2] * self._volumes_t   # dV P (2, 2, q, e)
+    def _forces(self, u_t, v_t, F, F2, J, P, mat_state, state, with_damping=False):
+        """Component-major element forces ``(2, n_en, n_el)`` (a work array of the body),
+        optional damping matrices ``(n_el, 2 n_en, 2 n_en)`` and the trial state."""
+        stress_volume = np.multiply(P.transpose(2, 3, 1, 0)[:2, :2], self._volumes_t,
+                                    out=self._stress_buffer)              # dV P (2, 2, q, e)
         rate, power_bv, C = self._zero_rate, 0.0, None
+        wave, age = state.wave_speed, state.wave_speed_age
         if self.bulk_viscosity is not None and v_t is not None and v_t.any():
-            extra, rate, power_bv, C = self._bulk_viscous(u_t, v_t, F, Ft, J, mat_state,
-                                                          with_damping)
-            stress_volume += extra
-        fe = nodal_forces(stress_volume, self._gradients_t)
+            rate, power_bv, C, wave, age = self._bulk_viscous(
+                stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping)
+        fe = nodal_forces(stress_volume, self._gradients_t, out=self._force_buffer)
         energy_hg = power_hg = 0.0
         if self.hourglass is not None and self.hourglass.active:
-            f_hg, energy_hg, power_hg = self.hourglass.force(u_t, v_t)
-            fe += f_hg
+            _, energy_hg, power_hg = self.hourglass.force(u_t, v_t, add_to=fe)
             if with_damping and self.hourglass.form == "viscous":
                 C = self.hourglass.matrix() if C is None else C + self.hourglass.matrix()
-        state = BodyState(mat_state, rate, energy_hg, power_hg, power_bv)
-        return fe, C, state
+        trial = BodyState(mat_state, rate, energy_hg, power_hg, power_bv, wave, age)
+        return fe, C, trial
 
     # ----------------------------------------------------------------------------- interface
     def initial_state(self) -> BodyState:
@@ -209,10 +241,10 @@ class Body:
     def internal_force(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState
                        ) -> tuple[np.ndarray, BodyState]:
         """``f_int (n_points, 2)`` in N and the trial state; ``u``, ``v`` are ``(n_points, 2)``."""
-        u_t, F, Ft, J = self._kinematics(u)
-        v_t = None if v is None else gather(v, self._cells_t)
+        u_t, F, F2, J = self._kinematics(u)
+        v_t = None if v is None else gather(v, self._gather_index)
         P, mat_state = self.material.first_piola_kirchhoff(F, state.material, dt)
-        fe, _, trial = self._forces(u_t, v_t, F, Ft, J, P, mat_state)
+        fe, _, trial = self._forces(u_t, v_t, F, F2, J, P, mat_state, state)
         return self.scatter.vector(fe), trial
 
     def tangent(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState):
@@ -222,10 +254,10 @@ class Body:
         ``K`` is exact at rest; with motion it leaves out the dependence of the bulk-viscous
         pressure on ``u`` (its velocity dependence is ``C``).
         """
-        u_t, F, Ft, J = self._kinematics(u)
-        v_t = None if v is None else gather(v, self._cells_t)
+        u_t, F, F2, J = self._kinematics(u)
+        v_t = None if v is None else gather(v, self._gather_index)
         P, A, mat_state = self.material.stress_and_tangent(F, state.material, dt)
-        fe, Ce, trial = self._forces(u_t, v_t, F, Ft, J, P, mat_state, with_damping=True)
+        fe, Ce, trial = self._forces(u_t, v_t, F, F2, J, P, mat_state, state, with_damping=True)
         if self._operator is None:            # B and Bᵀ with (q, m) merged: (n_el, 4 n_qp, 2 n_en)
             B = gradient_operator(self.gradients)
             self._operator = (B, np.ascontiguousarray(np.swapaxes(
@@ -250,18 +282,18 @@ class Body:
     def element_time_steps(self, u: np.ndarray, state: BodyState) -> np.ndarray:
         """Stable central-difference step of each element ``(n_el,)`` in s (no safety factor),
         with the current dilatational speed and the bulk-viscosity reduction."""
-        _, F, _, J = self._kinematics(u)
-        F2, J = F[..., :2, :2], J.T
+        u_t, F, _, J = self._kinematics(u)
+        J = J.T
         modulus = self.material.dilatational_modulus(F, state.material).max(axis=1)
         wave = np.sqrt(modulus / self.density)
-        x = self.reference + u[self.cells]
+        x_t = self._reference_t + u_t
         formula = self.element.time_step_formula
         if formula == "quad4":
-            dt = quad_time_steps(x, wave)
+            dt = quad_time_steps(x_t, wave)
         elif formula == "tri3":
-            dt = triangle_time_steps(x, wave)
+            dt = triangle_time_steps(x_t, wave)
         else:
-            Finv, _ = inv2(F2)
+            Finv, _ = inv2(F[..., :2, :2])
             current = self.gradients @ Finv
             shear = np.minimum(self.material.shear_modulus, modulus / 2.0)
             dt = eigenvalue_time_steps(current, J * self.volumes, self.element_mass, modulus,

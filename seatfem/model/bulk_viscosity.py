@@ -13,6 +13,12 @@ stable step by the damping fraction of the highest mode
 
     ξ = b₁ − b₂² (L_e / c_d) min(0, ε̇_vol),   Δt ← Δt (√(1 + ξ²) − ξ).
 
+The wave speed ``c_d`` needs the material's current P-wave modulus, which costs about as much
+as a stress evaluation. A body re-evaluates it every ``wave_speed_interval`` force calls and
+keeps it in its state in between (1: every call). That changes only how much numerical damping
+the linear term applies (it lags the stiffness by at most that many increments); the force and
+its dissipated power always use the same ``p``, so the energy balance stays exact.
+
 >>> bv = BulkViscosity()
 >>> round(float(bv.pressure(np.array(-10.0), 60.0, 5.0, 0.01)), 6)  # p1 = -1.8, p2 = -0.864
 -2.664
@@ -24,19 +30,25 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from seatfem.errors import check_range
+from seatfem.errors import InputError, check_range
 
 
 @dataclass(frozen=True)
 class BulkViscosity:
-    """Coefficients ``b₁`` (linear, default 0.06) and ``b₂`` (quadratic, default 1.2)."""
+    """Coefficients ``b₁`` (linear, default 0.06) and ``b₂`` (quadratic, default 1.2), and the
+    number of force calls between evaluations of the wave speed (default 10)."""
 
     linear: float = 0.06
     quadratic: float = 1.2
+    wave_speed_interval: int = 10
 
     def __post_init__(self):
         check_range("linear", self.linear, 0.0)
         check_range("quadratic", self.quadratic, 0.0)
+        n = self.wave_speed_interval
+        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
+            raise InputError(f"wave_speed_interval = {n!r} is not allowed: must be a whole "
+                             "number >= 1")
 
     def pressure(self, rate: np.ndarray, density: float, wave_speed: np.ndarray,
                  length: np.ndarray) -> np.ndarray:

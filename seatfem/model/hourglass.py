@@ -58,15 +58,21 @@ class HourglassControl:
         g = self._gamma_t
         return g[0] * w_t[:, 0] + g[1] * w_t[:, 1] + g[2] * w_t[:, 2] + g[3] * w_t[:, 3]
 
-    def force(self, u_t: np.ndarray, v_t: np.ndarray | None) -> tuple[np.ndarray, float, float]:
+    def force(self, u_t: np.ndarray, v_t: np.ndarray | None, add_to: np.ndarray | None = None
+              ) -> tuple[np.ndarray, float, float]:
         """Element forces ``(2, 4, n_el)``, stored energy (J) and dissipated power (W) from
-        component-major ``u_t``, ``v_t (2, 4, n_el)`` (``v_t`` None means at rest)."""
+        component-major ``u_t``, ``v_t (2, 4, n_el)`` (``v_t`` None means at rest).
+
+        With ``add_to (2, 4, n_el)`` the forces are added into it (and it is returned), which
+        saves the caller a temporary."""
         stiff = self.form == "stiffness"
+        f = np.zeros_like(u_t) if add_to is None else add_to
         if not stiff and v_t is None:
-            return np.zeros_like(u_t), 0.0, 0.0
+            return f, 0.0, 0.0
         q = self.amplitudes(u_t if stiff else v_t)
         Q = self.kappa * q                                                # (2, n_el)
-        f = self._gamma_t[None] * Q[:, None]
+        for a in range(4):                                                # f_ai += Q_i γ_a
+            f[:, a] += self._gamma_t[a] * Q
         work = float(np.einsum("ie,ie->", Q, q))         # (einsum here does not call BLAS)
         energy, power = (0.5 * work, 0.0) if stiff else (0.0, work)
         return f, energy, power

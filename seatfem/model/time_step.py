@@ -16,8 +16,8 @@ In the current configuration ``x``, with dilatational wave speed ``c_d = √(M/�
 A damping fraction ``ξ`` of the highest mode (bulk viscosity) reduces each step by
 ``√(1 + ξ²) − ξ``.
 
->>> x = np.array([[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]])
->>> round(float(quad_time_steps(x, np.array([1.0]))[0]), 12)  # unit square: 1/√2
+>>> x_t = np.array([[[0.0], [1.0], [1.0], [0.0]], [[0.0], [0.0], [1.0], [1.0]]])  # (2, 4, 1)
+>>> round(float(quad_time_steps(x_t, np.array([1.0]))[0]), 12)  # unit square: 1/√2
 0.707106781187
 """
 
@@ -26,21 +26,25 @@ from __future__ import annotations
 import numpy as np
 
 
-def quad_time_steps(x: np.ndarray, wave_speed: np.ndarray) -> np.ndarray:
-    """``Δt (n_el,)`` of one-point quadrilaterals with corners ``x (n_el, 4, 2)``."""
-    dx13, dy13 = x[:, 2, 0] - x[:, 0, 0], x[:, 2, 1] - x[:, 0, 1]      # diagonal 1 → 3
-    dx24, dy24 = x[:, 3, 0] - x[:, 1, 0], x[:, 3, 1] - x[:, 1, 1]      # diagonal 2 → 4
+def quad_time_steps(x_t: np.ndarray, wave_speed: np.ndarray) -> np.ndarray:
+    """``Δt (n_el,)`` of one-point quadrilaterals with corners ``x_t (2, 4, n_el)``
+    (component-major, see :mod:`.element_kernels`)."""
+    X, Y = x_t
+    dx13, dy13 = X[2] - X[0], Y[2] - Y[0]                             # diagonal 1 → 3
+    dx24, dy24 = X[3] - X[1], Y[3] - Y[1]                             # diagonal 2 → 4
     area = 0.5 * (dx13 * dy24 - dx24 * dy13)
     # b·b = 2 (|d13|² + |d24|²) / (2A)²: each b entry is ± a diagonal component over 2A
     bb = 2.0 * (dx13**2 + dy13**2 + dx24**2 + dy24**2) / (2.0 * area) ** 2
     return 1.0 / (wave_speed * np.sqrt(bb))
 
 
-def triangle_time_steps(x: np.ndarray, wave_speed: np.ndarray) -> np.ndarray:
-    """``Δt (n_el,)`` of linear triangles with corners ``x (n_el, 3, 2)``."""
-    e1, e2 = x[:, 1] - x[:, 0], x[:, 2] - x[:, 0]
-    area = 0.5 * (e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0])
-    lengths2 = ((x - np.roll(x, 1, axis=1)) ** 2).sum(axis=(1, 2))
+def triangle_time_steps(x_t: np.ndarray, wave_speed: np.ndarray) -> np.ndarray:
+    """``Δt (n_el,)`` of linear triangles with corners ``x_t (2, 3, n_el)`` (component-major)."""
+    X, Y = x_t
+    e1x, e1y, e2x, e2y = X[1] - X[0], Y[1] - Y[0], X[2] - X[0], Y[2] - Y[0]
+    area = 0.5 * (e1x * e2y - e1y * e2x)
+    e3x, e3y = e2x - e1x, e2y - e1y
+    lengths2 = e1x**2 + e1y**2 + e2x**2 + e2y**2 + e3x**2 + e3y**2
     return 4.0 * area / (np.sqrt(3.0) * wave_speed * np.sqrt(lengths2))
 
 
