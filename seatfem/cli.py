@@ -2,6 +2,9 @@
 
     seatfem verify [--json]        run every verification problem and print a table
     seatfem figures [--quick]      regenerate the figures in figures/
+    seatfem run [--cushion C] [--frequency HZ] [--cycles N] [--settle S] [--mesh-size M]
+                [--integrator explicit|implicit] [--quick] [--resume] --out DIR
+                                   one case: settle, then N cycles of base motion
 
 Errors in the input exit with code 2 and one line on stderr; a numerical failure exits with
 code 3 and names the time, step and element or node where it happened.
@@ -55,6 +58,29 @@ def _figures(args) -> int:
     return 0
 
 
+#: Cycles of a ``run`` without ``--cycles``: the study's 50, or 2 with ``--quick``.
+RUN_CYCLES, QUICK_CYCLES = 50, 2
+
+
+def _run(args) -> int:
+    from seatfem.study.run import run_case
+
+    if args.integrator == "auto":
+        raise InputError("--integrator = 'auto' is not available yet: use explicit or implicit")
+    cycles = args.cycles if args.cycles is not None else (QUICK_CYCLES if args.quick else RUN_CYCLES)
+    result = run_case(cushion=args.cushion, frequency_hz=args.frequency, cycles=cycles,
+                      settle_time=args.settle, mesh_size=args.mesh_size,
+                      integrator=args.integrator, out_dir=args.out, quick=args.quick,
+                      resume=args.resume, progress=not args.no_progress)
+    s = result.summary
+    print(f"{'resumed' if result.resumed else 'ran'} {s['inputs']['cushion']} at "
+          f"{s['inputs']['frequency_hz']:g} Hz, {s['inputs']['cycles']} cycles in "
+          f"{s['wall_s']['total']:.1f} s: settled B {s['settled']['pressure_B_Pa']:.4g} Pa, "
+          f"B amplitude {s['pressure_B']['amplitude_Pa']:.4g} Pa; outputs in {result.out_dir}",
+          flush=True)
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="seatfem", description=__doc__.split("\n\n")[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -65,6 +91,23 @@ def build_parser() -> argparse.ArgumentParser:
     figures.add_argument("--quick", action="store_true", help="coarse, fast versions (for tests)")
     figures.add_argument("--out", default="figures", help="output directory (default: figures)")
     figures.set_defaults(func=_figures)
+    run = sub.add_parser("run", help="one case: settle, then cycles of base motion")
+    run.add_argument("--cushion", default="saf6060",
+                     help="saf6060 (default), elastic15000 or elastic20000")
+    run.add_argument("--frequency", type=float, default=20.0, help="base frequency, Hz (20)")
+    run.add_argument("--cycles", type=int, default=None,
+                     help=f"cycles after the settle ({RUN_CYCLES}; {QUICK_CYCLES} with --quick; "
+                          "0: settle only)")
+    run.add_argument("--settle", type=float, default=None, help="settle time, s (15)")
+    run.add_argument("--mesh-size", type=float, default=None,
+                     help="far-field element size, m (0.012; 0.03 with --quick)")
+    run.add_argument("--integrator", default="explicit", choices=("auto", "explicit", "implicit"),
+                     help="central differences (default) or HHT-alpha")
+    run.add_argument("--quick", action="store_true", help="coarse mesh, few cycles and outputs")
+    run.add_argument("--resume", action="store_true", help="go on from the checkpoint in --out")
+    run.add_argument("--no-progress", action="store_true", help="no progress bars")
+    run.add_argument("--out", required=True, help="output directory")
+    run.set_defaults(func=_run)
     return parser
 
 

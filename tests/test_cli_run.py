@@ -1,0 +1,87 @@
+"""``seatfem run``: a quick run from the command line, its exit codes and error lines."""
+
+import json
+import subprocess
+import sys
+from dataclasses import replace
+
+import pytest
+
+import seatfem.study.run as run_module
+from seatfem.cli import main
+from seatfem.scene import PaperScene
+
+
+def run_cli(*args):
+    return subprocess.run([sys.executable, "-m", "seatfem.cli", "run", *args],
+                          capture_output=True, text=True)
+
+
+def one_error_line(result, words):
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and words in lines[0], result.stderr[-2000:]
+    assert "Traceback" not in result.stderr
+
+
+def test_quick_run_writes_the_outputs(tmp_path):
+    result = run_cli("--quick", "--cycles", "1", "--frequency", "50", "--cushion", "elastic20000",
+                     "--no-progress", "--out", str(tmp_path))
+    assert result.returncode == 0, result.stderr[-2000:]
+    for name in ("history.csv", "summary.json", "fields.pvd", "checkpoint.pkl"):
+        assert (tmp_path / name).exists(), name
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["inputs"] | {"quick": True} == summary["inputs"]
+    assert summary["inputs"]["cushion"] == "elastic20000" and summary["inputs"]["cycles"] == 1
+    assert "B amplitude" in result.stdout
+    # the same inputs resume (nothing left to run); other inputs are refused with exit 2
+    again = run_cli("--quick", "--cycles", "1", "--frequency", "50", "--cushion", "elastic20000",
+                    "--no-progress", "--resume", "--out", str(tmp_path))
+    assert again.returncode == 0 and again.stdout.startswith("resumed"), again.stderr[-2000:]
+    refused = run_cli("--quick", "--cycles", "1", "--frequency", "30", "--cushion",
+                      "elastic20000", "--resume", "--out", str(tmp_path))
+    assert refused.returncode == 2
+    one_error_line(refused, "frequency_hz")
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--cushion", "memoryfoam"], "cushion"),
+    (["--frequency", "-1"], "frequency_hz"),
+    (["--cycles", "-2"], "cycles"),
+    (["--settle", "-1"], "settle_time"),
+    (["--mesh-size", "5"], "mesh_size"),
+    (["--mesh-size", "0"], "mesh_size"),
+    (["--integrator", "auto"], "not available yet"),
+    (["--integrator", "rk4"], "--integrator"),
+    (["--frequency", "fast"], "--frequency"),
+], ids=lambda v: " ".join(v) if isinstance(v, list) else None)
+def test_bad_input_exits_2_with_one_line(tmp_path, args, words):
+    result = run_cli(*args, "--out", str(tmp_path))
+    assert result.returncode == 2
+    one_error_line(result, words)
+
+
+def test_missing_out_exits_2():
+    result = run_cli("--quick")
+    assert result.returncode == 2
+    one_error_line(result, "--out")
+
+
+def test_unwritable_out_exits_2(tmp_path):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    for out in ("/proc/no_such_dir/run", str(blocker / "run")):
+        result = run_cli("--quick", "--out", out)
+        assert result.returncode == 2
+        one_error_line(result, "out_dir")
+
+
+def test_numerical_failure_exits_3_naming_time_and_element(tmp_path, monkeypatch, capsys):
+    # a real failure: at ten times Earth's gravity the settle inverts a cushion element
+    heavy = replace(PaperScene(), gravity_m_s2=100.0)
+    real = run_module.run_case
+    monkeypatch.setattr(run_module, "run_case", lambda **kw: real(scene=heavy, **kw))
+    code = main(["run", "--quick", "--cycles", "0", "--no-progress", "--out", str(tmp_path)])
+    assert code == 3
+    line = capsys.readouterr().err.strip()
+    assert "\n" not in line and line.startswith("seatfem: numerical failure")
+    assert "t = " in line and "element" in line
