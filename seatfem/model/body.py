@@ -53,8 +53,10 @@ class BodyState:
         Power dissipated by bulk viscosity, W.
     wave_speed : (n_qp, n_el) or None
         Dilatational wave speed (m/s) the bulk viscosity used, kept for the next calls.
+    element_length : (n_el,) or None
+        Current element length (m) the bulk viscosity used, kept likewise.
     wave_speed_age : int
-        Force calls since ``wave_speed`` was evaluated (see :class:`BulkViscosity`).
+        Force calls since both were evaluated (see :class:`BulkViscosity`).
     """
 
     material: Any
@@ -63,6 +65,7 @@ class BodyState:
     hourglass_power: float = 0.0
     bulk_viscosity_power: float = 0.0
     wave_speed: np.ndarray | None = None
+    element_length: np.ndarray | None = None
     wave_speed_age: int = 0
 
 
@@ -170,19 +173,20 @@ class Body:
         area = self.volumes.sum(axis=1) / self.thickness
         return np.sqrt(area) / 2.0
 
-    def _wave_speed(self, F, mat_state, state: BodyState) -> tuple[np.ndarray, int]:
-        """``c_d (n_qp, n_el)`` for the bulk viscosity and its age: the state's, or freshly
-        evaluated every ``wave_speed_interval`` calls."""
+    def _wave_speed(self, u_t, F, mat_state, state: BodyState
+                    ) -> tuple[np.ndarray, np.ndarray, int]:
+        """``c_d (n_qp, n_el)`` and ``L_e (n_el,)`` for the bulk viscosity and their age: the
+        state's, or freshly evaluated every ``wave_speed_interval`` calls."""
         age = state.wave_speed_age + 1
         if state.wave_speed is not None and age < self.bulk_viscosity.wave_speed_interval:
-            return state.wave_speed, age
+            return state.wave_speed, state.element_length, age
         modulus = self.material.dilatational_modulus(F, mat_state).T
-        return np.sqrt(modulus / self.density), 0
+        return np.sqrt(modulus / self.density), self._lengths(self._reference_t + u_t), 0
 
     def _bulk_viscous(self, stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping):
         """Add the bulk-viscous ``dV · P = dV · p cof F`` into ``stress_volume (2, 2, n_qp,
         n_el)``; return the element-mean rate ``(n_el,)``, the power (W), with_damping the
-        element damping matrices, and the wave speed with its age.
+        element damping matrices, and the wave speed and length with their age.
 
         ``ε̇_vol = tr(Ḟ F⁻¹) = (Ḟ : cof F) / J`` with ``cof F = [[F₂₂, −F₂₁], [−F₁₂, F₁₁]]``
         — no inverse needed.
@@ -193,8 +197,7 @@ class Body:
         rate -= Fd[1, 0] * F2[0, 1]
         rate += Fd[1, 1] * F2[0, 0]
         rate /= J                                                          # (n_qp, n_el)
-        wave, age = self._wave_speed(F, mat_state, state)
-        length = self._lengths(self._reference_t + u_t)
+        wave, length, age = self._wave_speed(u_t, F, mat_state, state)
         bv = self.bulk_viscosity
         p = bv.pressure(rate, self.density, wave, length)
         pdV = p * self._volumes_t
@@ -212,7 +215,7 @@ class Body:
             current = self.gradients @ inv_t                                # ∂N_a/∂x_j
             C = np.einsum("eqai,eqbk,eq->eaibk", current, current, slope, optimize=True)
             C = C.reshape(self.n_elements, 2 * self.element.n_nodes, -1)
-        return rate.mean(axis=0), power, C, wave, age
+        return rate.mean(axis=0), power, C, (wave, length, age)
 
     def _forces(self, u_t, v_t, F, F2, J, P, mat_state, state, with_damping=False):
         """Component-major element forces ``(2, n_en, n_el)`` (a work array of the body),
@@ -220,9 +223,9 @@ class Body:
         stress_volume = np.multiply(P.transpose(2, 3, 1, 0)[:2, :2], self._volumes_t,
                                     out=self._stress_buffer)              # dV P (2, 2, q, e)
         rate, power_bv, C = self._zero_rate, 0.0, None
-        wave, age = state.wave_speed, state.wave_speed_age
+        scales = state.wave_speed, state.element_length, state.wave_speed_age
         if self.bulk_viscosity is not None and v_t is not None and v_t.any():
-            rate, power_bv, C, wave, age = self._bulk_viscous(
+            rate, power_bv, C, scales = self._bulk_viscous(
                 stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping)
         fe = nodal_forces(stress_volume, self._gradients_t, out=self._force_buffer)
         energy_hg = power_hg = 0.0
@@ -230,7 +233,7 @@ class Body:
             _, energy_hg, power_hg = self.hourglass.force(u_t, v_t, add_to=fe)
             if with_damping and self.hourglass.form == "viscous":
                 C = self.hourglass.matrix() if C is None else C + self.hourglass.matrix()
-        trial = BodyState(mat_state, rate, energy_hg, power_hg, power_bv, wave, age)
+        trial = BodyState(mat_state, rate, energy_hg, power_hg, power_bv, *scales)
         return fe, C, trial
 
     # ----------------------------------------------------------------------------- interface

@@ -14,10 +14,11 @@ stable step by the damping fraction of the highest mode
     ξ = b₁ − b₂² (L_e / c_d) min(0, ε̇_vol),   Δt ← Δt (√(1 + ξ²) − ξ).
 
 The wave speed ``c_d`` needs the material's current P-wave modulus, which costs about as much
-as a stress evaluation. A body re-evaluates it every ``wave_speed_interval`` force calls and
-keeps it in its state in between (1: every call). That changes only how much numerical damping
-the linear term applies (it lags the stiffness by at most that many increments); the force and
-its dissipated power always use the same ``p``, so the energy balance stays exact.
+as a stress evaluation. A body re-evaluates ``c_d`` and ``L_e`` every ``wave_speed_interval``
+force calls and keeps them in its state in between (1: every call). That changes only how much
+numerical damping the pressure applies (its scales lag the deformation by at most that many
+increments, while ``ε̇_vol`` is always current); the force and its dissipated power always use
+the same ``p``, so the energy balance stays exact.
 
 >>> bv = BulkViscosity()
 >>> round(float(bv.pressure(np.array(-10.0), 60.0, 5.0, 0.01)), 6)  # p1 = -1.8, p2 = -0.864
