@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import signal
 import sys
 from pathlib import Path
 
@@ -62,16 +63,29 @@ def _figures(args) -> int:
 RUN_CYCLES, QUICK_CYCLES = 50, 2
 
 
+def _terminated(signum, frame):
+    """SIGTERM handler: stop like Ctrl-C, so the run writes its outputs on the way out."""
+    raise KeyboardInterrupt
+
+
 def _run(args) -> int:
     from seatfem.study.run import run_case
 
     if args.integrator == "auto":
         raise InputError("--integrator = 'auto' is not available yet: use explicit or implicit")
     cycles = args.cycles if args.cycles is not None else (QUICK_CYCLES if args.quick else RUN_CYCLES)
-    result = run_case(cushion=args.cushion, frequency_hz=args.frequency, cycles=cycles,
-                      settle_time=args.settle, mesh_size=args.mesh_size,
-                      integrator=args.integrator, out_dir=args.out, quick=args.quick,
-                      resume=args.resume, progress=not args.no_progress)
+    previous = signal.signal(signal.SIGTERM, _terminated)   # a kill writes the rows so far too
+    try:
+        result = run_case(cushion=args.cushion, frequency_hz=args.frequency, cycles=cycles,
+                          settle_time=args.settle, mesh_size=args.mesh_size,
+                          integrator=args.integrator, out_dir=args.out, quick=args.quick,
+                          resume=args.resume, progress=not args.no_progress)
+    except KeyboardInterrupt:
+        print(f"seatfem: interrupted: run again with --resume to go on from the last checkpoint "
+              f"in {args.out}", file=sys.stderr)
+        return 130
+    finally:
+        signal.signal(signal.SIGTERM, previous)
     s = result.summary
     print(f"{'resumed' if result.resumed else 'ran'} {s['inputs']['cushion']} at "
           f"{s['inputs']['frequency_hz']:g} Hz, {s['inputs']['cycles']} cycles in "

@@ -85,3 +85,57 @@ def test_numerical_failure_exits_3_naming_time_and_element(tmp_path, monkeypatch
     line = capsys.readouterr().err.strip()
     assert "\n" not in line and line.startswith("seatfem: numerical failure")
     assert "t = " in line and "element" in line
+
+
+def _wait_for_checkpoint(process, out, chunks, timeout=120.0):
+    """Poll until the run in ``out`` has a checkpoint of at least ``chunks`` chunks; its count."""
+    import pickle
+    import time
+
+    from seatfem.study.checkpoint import CHECKPOINT_NAME
+
+    start = time.monotonic()
+    while time.monotonic() - start < timeout and process.poll() is None:
+        try:
+            with open(out / CHECKPOINT_NAME, "rb") as stream:
+                done = pickle.load(stream).chunks_done
+        except (OSError, EOFError, pickle.UnpicklingError):
+            done = -1
+        if done >= chunks:
+            return done
+        time.sleep(0.02)
+    raise AssertionError("the run ended or stalled before the checkpoint")
+
+
+@pytest.mark.parametrize("how", ["SIGKILL", "SIGTERM", "SIGINT"])
+def test_killed_run_resumes_to_the_same_result(tmp_path, how):
+    # 6 cycles at 50 Hz; killed after the first cycle's checkpoint, then resumed
+    import signal
+
+    from seatfem.study.run import run_case
+
+    case = ["--quick", "--cycles", "6", "--frequency", "50", "--cushion", "elastic15000",
+            "--no-progress"]
+    reference = run_case(cushion="elastic15000", frequency_hz=50.0, cycles=6, quick=True,
+                         progress=False, out_dir=tmp_path / "reference")
+    out = tmp_path / "killed"
+    process = subprocess.Popen([sys.executable, "-m", "seatfem.cli", "run", *case, "--out",
+                                str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               text=True)
+    try:
+        done = _wait_for_checkpoint(process, out, 4)
+        process.send_signal(getattr(signal, how))
+        _, stderr = process.communicate(timeout=60)
+    finally:
+        process.kill()
+    assert done < 24, "the run finished before it was killed"
+    if how != "SIGKILL":     # Ctrl-C, or a kill treated like it: exit 130 and the hint
+        assert process.returncode == 130 and "--resume" in stderr, stderr[-2000:]
+    resumed = run_cli(*case, "--resume", "--out", str(out))
+    assert resumed.returncode == 0, resumed.stderr[-2000:]
+    assert resumed.stdout.startswith("resumed")
+    assert (out / "history.csv").read_text() == (
+        reference.out_dir / "history.csv").read_text()
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["pressure_B"] == reference.summary["pressure_B"]
+    assert summary["peaks"] == json.loads(json.dumps(reference.summary["peaks"]))

@@ -17,7 +17,10 @@ calls an uninterrupted run makes and ends with the same numbers
 from __future__ import annotations
 
 import math
+import signal
+import threading
 import time as clock
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Callable
@@ -117,6 +120,23 @@ def prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time, mesh_size,
     return scene, inputs
 
 
+@contextmanager
+def _signal_handlers_kept():
+    """Restore the SIGINT and SIGTERM handlers on exit: gmsh's initialisation replaces them
+    (Ctrl-C would then kill the run at once instead of raising KeyboardInterrupt, and the rows
+    after the last checkpoint would not be written)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    kept = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        yield
+    finally:
+        for number, handler in kept.items():
+            if handler is not None:
+                signal.signal(number, handler)
+
+
 def _open_directory(out_dir) -> Path:
     out = Path(out_dir)
     try:
@@ -192,8 +212,9 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
     out = _open_directory(out_dir)
     started = clock.perf_counter()
     checkpoint = load_checkpoint(out, inputs) if resume else None
-    seat = build_seat_model(scene, inputs["cushion"], frequency_hz=inputs["frequency_hz"],
-                            mesh_size=inputs["mesh_size_m"])
+    with _signal_handlers_kept():
+        seat = build_seat_model(scene, inputs["cushion"], frequency_hz=inputs["frequency_hz"],
+                                mesh_size=inputs["mesh_size_m"])
     sensors = SeatSensors(seat)
     if checkpoint is not None and checkpoint.solution.q.shape != (seat.model.n_dof,):
         raise InputError(f"--resume: the checkpoint has {checkpoint.solution.q.shape[0]} dofs, "
