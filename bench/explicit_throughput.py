@@ -8,13 +8,22 @@ of ``--increments`` and of twice as many increments of ``CentralDifference`` (st
 re-estimated every 100 increments): their difference is the cost of that many increments without the start-up of a run. It reports µs per
 element-cycle; a least-squares fit of ``log(time per increment)`` on ``log(n_elements)`` gives
 the growth exponent. The breakdown times each part of the increment alone at the state reached
-(median of repeats): material calls, the rest of the bodies (kinematics, hourglass, bulk
-viscosity, scatter), contact, the model's reduction to generalised dofs and its loads; the
-stable-step estimates and the integrator's own vector work are measured inside a run, by timing
-every call the integrator makes to the model and taking what is left.
+(median of repeats): material calls, the rest of the bodies, contact, the model's reduction to
+generalised dofs and its loads; the stable-step estimates and the integrator's own vector work
+are measured inside a run, by timing every call the integrator makes to the model and taking
+what is left. The rest of the bodies is split further: kinematics (gather, F, orientation
+checks), bulk viscosity (the force with the velocity minus the force at rest), the scatter, and
+what remains (stress to nodal force, hourglass, state). A body evaluates the bulk viscosity's
+wave speed and element length only every ``wave_speed_interval`` calls, so its calls are timed
+both ways and averaged with those weights; the bench also reports how far the kept values have
+drifted from fresh ones at the end of the run (``bulk_viscosity_scale_drift``, relative).
+
+``--tuned-malloc`` raises glibc's mmap and trim thresholds first (see
+``bench/material_throughput.py``), so that large temporaries reuse heap memory instead of
+fresh pages; the JSON says which allocator setting gave the figures.
 
 Run: ``python bench/explicit_throughput.py [--elements 1000,10000,50000,100000]
-[--increments 40] [--repeats 3]``. The last line printed is one JSON object.
+[--increments 40] [--repeats 3] [--tuned-malloc]``. The last line printed is one JSON object.
 """
 
 from __future__ import annotations
@@ -26,6 +35,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import argparse  # noqa: E402
+import dataclasses  # noqa: E402
 import json  # noqa: E402
 import math  # noqa: E402
 import time  # noqa: E402
@@ -39,6 +49,8 @@ from seatfem.integrators.solution import initial_state  # noqa: E402
 from seatfem.materials import muscle, saf6060  # noqa: E402
 from seatfem.mesh import CellBlock, Mesh, rectangle  # noqa: E402
 from seatfem.model import Body, Dirichlet, Model, NodalLoad  # noqa: E402
+from seatfem.model.element_kernels import component_major  # noqa: E402
+from seatfem.model.time_step import quad_time_steps  # noqa: E402
 
 
 
@@ -125,6 +137,34 @@ def deformation_gradients(body, u: np.ndarray) -> np.ndarray:
     return F
 
 
+def body_call(body, u, w, dt, body_state, repeats: int) -> float:
+    """Seconds of ``body.internal_force`` averaged over the calls that evaluate the
+    bulk viscosity's scales (one in ``wave_speed_interval``) and those that keep them."""
+    bv = body.bulk_viscosity
+    if bv is None:
+        return median(lambda: body.internal_force(u, w, dt, body_state), repeats)
+    kept = dataclasses.replace(body_state, wave_speed_age=0)
+    if kept.wave_speed is None:
+        kept = body.internal_force(u, w, dt, body_state)[1]
+    fresh = dataclasses.replace(body_state, wave_speed=None)
+    t_kept = median(lambda: body.internal_force(u, w, dt, kept), repeats)
+    t_fresh = median(lambda: body.internal_force(u, w, dt, fresh), repeats)
+    n = bv.wave_speed_interval
+    return (t_fresh + (n - 1) * t_kept) / n
+
+
+def scale_drift(body, u, body_state) -> float:
+    """Largest relative difference between the wave speed and element length the state keeps
+    and fresh ones at ``u`` (0 when the state keeps none)."""
+    if body_state.wave_speed is None:
+        return 0.0
+    F = body.deformation_gradient(u)
+    wave = np.sqrt(body.material.dilatational_modulus(F, body_state.material) / body.density).T
+    length = quad_time_steps(component_major(body.reference + u[body.cells]), 1.0)
+    return float(max(np.abs(body_state.wave_speed / wave - 1.0).max(),
+                     np.abs(body_state.element_length / length - 1.0).max()))
+
+
 def breakdown(model, state, repeats: int) -> dict[str, float]:
     """Seconds per call of each part of one increment at ``state``."""
     q, v, s = state.q, state.qdot, state.system_state
@@ -132,16 +172,24 @@ def breakdown(model, state, repeats: int) -> dict[str, float]:
     u, w = model.dofs.nodal(q), model.dofs.nodal_velocity(q, v)
     x = model.current_positions(q)
     parts = {"model_internal_force": median(lambda: model.internal_force(q, v, dt, s), repeats)}
-    material = bodies = 0.0
+    material = bodies = kinematics = at_rest = scatter = 0.0
     for body, body_state in zip(model.bodies, s.bodies):
         F = deformation_gradients(body, u)
         material += median(lambda: body.material.first_piola_kirchhoff(F, body_state.material, dt),
                            repeats)
-        bodies += median(lambda: body.internal_force(u, w, dt, body_state), repeats)
+        bodies += body_call(body, u, w, dt, body_state, repeats)
+        kinematics += median(lambda: body.deformation_gradient(u), repeats)
+        at_rest += median(lambda: body.internal_force(u, None, dt, body_state), repeats)
+        fe = np.ones((2,) + body.cells.T.shape)
+        scatter += median(lambda: body.scatter.vector(fe), repeats)
     contact = sum(median(lambda: c.force(x, dt, cs), repeats)
                   for c, cs in zip(model.contacts, s.contacts))
     parts["material"] = material
     parts["body_rest"] = bodies - material        # kinematics, hourglass, bulk viscosity, scatter
+    parts["body_kinematics"] = kinematics
+    parts["body_bulk_viscosity"] = bodies - at_rest
+    parts["body_scatter"] = scatter
+    parts["body_other"] = at_rest - material - kinematics - scatter
     parts["contact"] = contact
     parts["model_reduction"] = parts["model_internal_force"] - bodies - contact
     parts["loads_and_bcs"] = median(lambda: (model.external_force(q, 0.0), model.prescribed(0.0)),
@@ -175,9 +223,19 @@ def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
         parts[key] = float(np.median([share[key] for share in shares]))
     in_contact = int(np.sum(model.contacts[0].report(model.current_positions(end.q),
                                                      end.system_state.contacts[0]).pressure > 0))
+    oldest = end           # step on until the kept scales are at their oldest, then compare
+    interval = model.bodies[0].bulk_viscosity.wave_speed_interval
+    for _ in range(interval):
+        if oldest.system_state.bodies[0].wave_speed_age == interval - 1:
+            break
+        oldest = cd.advance(model, oldest, oldest.time + 1.01 * oldest.time_step)
+    u_old = model.dofs.nodal(oldest.q)
+    drift = max(scale_drift(b, u_old, bs)
+                for b, bs in zip(model.bodies, oldest.system_state.bodies))
     figures = {"n_elements": n_el, "s_per_increment": per_increment,
                "us_per_element_cycle": 1e6 * per_increment / n_el,
-               "slave_nodes_in_contact": in_contact, "stable_step_s": dt / 0.9}
+               "slave_nodes_in_contact": in_contact, "stable_step_s": dt / 0.9,
+               "bulk_viscosity_scale_drift": drift}
     figures.update({f"{k}_us_per_element": 1e6 * t / n_el for k, t in parts.items()})
     return figures
 
@@ -187,17 +245,26 @@ def main() -> None:
     parser.add_argument("--elements", default="1000,10000,50000,100000")
     parser.add_argument("--increments", type=int, default=40)
     parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--tuned-malloc", action="store_true")
     args = parser.parse_args()
+    if args.tuned_malloc:
+        from material_throughput import tune_malloc   # the bench folder is on sys.path
+        tune_malloc()
     rows = [run(int(n), args.increments, args.repeats) for n in args.elements.split(",")]
     for r in rows:
         print(f"{r['n_elements']:7d} elements: {r['us_per_element_cycle']:.3f} µs/element-cycle "
               f"({1e3 * r['s_per_increment']:.2f} ms/increment, {r['slave_nodes_in_contact']} "
               f"slaves in contact) | material {r['material_us_per_element']:.3f}, body rest "
-              f"{r['body_rest_us_per_element']:.3f}, contact {r['contact_us_per_element']:.3f}, "
+              f"{r['body_rest_us_per_element']:.3f} (kinematics "
+              f"{r['body_kinematics_us_per_element']:.3f}, bulk viscosity "
+              f"{r['body_bulk_viscosity_us_per_element']:.3f}, scatter "
+              f"{r['body_scatter_us_per_element']:.3f}, stress to force + hourglass "
+              f"{r['body_other_us_per_element']:.3f}), contact {r['contact_us_per_element']:.3f}, "
               f"model reduction {r['model_reduction_us_per_element']:.3f}, loads/BCs "
               f"{r['loads_and_bcs_us_per_element']:.3f}, stable-step estimate "
               f"{r['stable_step_estimate_us_per_element']:.3f}, integrator "
-              f"{r['integrator_us_per_element']:.3f} µs/element")
+              f"{r['integrator_us_per_element']:.3f} µs/element; bulk-viscosity scales drifted "
+              f"{r['bulk_viscosity_scale_drift']:.1e} (relative, at their oldest)")
     n = np.array([r["n_elements"] for r in rows], dtype=float)
     t = np.array([r["s_per_increment"] for r in rows])
     exponent = float(np.polyfit(np.log(n), np.log(t), 1)[0]) if len(rows) > 1 else float("nan")
@@ -207,7 +274,8 @@ def main() -> None:
     print(f"growth exponent (time per increment ~ n^k): k = {exponent:.3f} over all sizes, "
           f"{exponent_large:.3f} from 10k elements up (the fixed per-call cost of small models "
           "pulls the first below 1)")
-    summary = {"growth_exponent": exponent, "growth_exponent_from_10k": exponent_large}
+    summary = {"growth_exponent": exponent, "growth_exponent_from_10k": exponent_large,
+               "tuned_malloc": bool(args.tuned_malloc)}
     for r in rows:
         tag = f"n{r['n_elements']}"
         summary.update({f"{key}_{tag}": value for key, value in r.items() if key != "n_elements"})
