@@ -13,7 +13,8 @@ from seatfem.errors import InputError, NumericalFailure
 from seatfem.scene import PaperScene
 from seatfem.study.checkpoint import CHECKPOINT_NAME, load_checkpoint
 from seatfem.study.outputs import HISTORY_COLUMNS, SENSOR_COLUMNS, read_history
-from seatfem.study.run import Sampling, run_case
+from seatfem.study.run import run_case
+from seatfem.study.run_inputs import Sampling
 
 #: A quick case: coarse mesh, 20 outputs and 4 chunks a cycle, 2 cycles at 50 Hz.
 CASE = dict(cushion="saf6060", frequency_hz=50.0, cycles=2, quick=True, progress=False)
