@@ -143,11 +143,17 @@ def test_resume_of_a_finished_run_rewrites_the_same_outputs(reference, tmp_path)
 
 
 def test_settle_only(tmp_path):
+    # what a killed run may leave behind is cleared
+    (tmp_path / "fields").mkdir()
+    stale = [tmp_path / ".history.csv.x1y2.tmp", tmp_path / "fields" / ".tmp_fields_0003.vtu"]
+    for path in stale:
+        path.write_text("half a file")
     result = run_case(out_dir=tmp_path, **(CASE | {"cycles": 0, "cushion": "elastic20000"}))
     history = read_history(tmp_path / "history.csv")
     assert list(history["step"]) == ["settle"]
     assert result.summary["pressure_B"]["n_cycles"] == 0
     assert result.summary["frames"] == 1
+    assert not any(path.exists() for path in stale)
     assert result.summary["settled"]["contact_vertical_N"] == pytest.approx(
         result.summary["weight_N"], rel=5e-3)
 

@@ -54,6 +54,17 @@ def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
     return path
 
 
+def remove_temporaries(out_dir: str | Path) -> list[Path]:
+    """Delete the temporary files a killed run may have left in ``out_dir`` (``.NAME.*.tmp``
+    from :func:`atomic_write_bytes`, ``fields/.tmp_*.vtu`` from :class:`FrameWriter`); returns
+    them."""
+    out = Path(out_dir)
+    stale = [*out.glob(".*.tmp"), *(out / "fields").glob(".tmp_*.vtu")]
+    for path in stale:
+        path.unlink(missing_ok=True)
+    return stale
+
+
 def atomic_write_text(path: str | Path, text: str) -> Path:
     """Write ``text`` (UTF-8) to ``path`` atomically."""
     return atomic_write_bytes(path, text.encode("utf-8"))

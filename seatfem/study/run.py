@@ -36,12 +36,13 @@ from seatfem.scene import PaperScene
 from seatfem.study.checkpoint import Checkpoint, load_checkpoint, save_checkpoint
 from seatfem.study.cushions import Cushion
 from seatfem.study.outputs import (FrameWriter, atomic_write_text, history_csv, history_row,
-                                   write_summary)
+                                   remove_temporaries, write_summary)
 from seatfem.study.run_inputs import Sampling, prepare_inputs
 from seatfem.study.run_summary import run_summary
 from seatfem.study.seat_model import build_seat_model
 from seatfem.study.sensors import SeatSensors
 from seatfem.study.settle import settle
+
 
 @dataclass
 class RunResult:
@@ -89,6 +90,7 @@ def _open_directory(out_dir) -> Path:
         probe = out / ".write_test"
         probe.write_bytes(b"")
         probe.unlink()
+        remove_temporaries(out)
     except OSError as exc:
         raise InputError(f"out_dir = {str(out)!r} is not allowed: cannot write there "
                          f"({exc.strerror or exc})") from None
