@@ -3,7 +3,9 @@
 A SAF 6060 (elastic hyperfoam) block of Quad4R elements with stiffness hourglass control, at a
 random compressed state with a random velocity. Timed: the whole ``internal_force`` with bulk
 viscosity on and off, and, for the breakdown, the material's ``first_piola_kirchhoff`` alone on
-the same deformation gradients. Median of ``--repeats`` calls; the last line is JSON.
+the same deformation gradients. With bulk viscosity, a call either evaluates the wave speed and
+element length (one call in ``wave_speed_interval``) or keeps the state's: both are timed and
+the figure is their weighted mean. Median of ``--repeats`` calls; the last line is JSON.
 
 Run: ``python bench/body_internal_force.py [--elements 10000,50000] [--repeats 20]``
 """
@@ -50,15 +52,23 @@ def main() -> None:
         with_bv = Body(mesh, "block", Quad4R(), saf6060_foam())
         without = Body(mesh, "block", Quad4R(), saf6060_foam(), bulk_viscosity=None)
         state = with_bv.initial_state()
+        kept = with_bv.internal_force(u, v, 1e-5, state)[1]            # keeps c_d and L_e
         F = with_bv.deformation_gradient(u)
-        t_on = median_time(lambda: with_bv.internal_force(u, v, 1e-5, state), args.repeats)
+        t_fresh = median_time(lambda: with_bv.internal_force(u, v, 1e-5, state), args.repeats)
+        t_kept = median_time(lambda: with_bv.internal_force(u, v, 1e-5, kept), args.repeats)
+        interval = with_bv.bulk_viscosity.wave_speed_interval
+        t_on = (t_fresh + (interval - 1) * t_kept) / interval
         t_off = median_time(lambda: without.internal_force(u, v, 1e-5, state), args.repeats)
         t_mat = median_time(lambda: with_bv.material.first_piola_kirchhoff(F), args.repeats)
         n_el = with_bv.n_elements
         print(f"{n_el} Quad4R elements: internal_force {1e6 * t_on / n_el:.3f} µs/element with "
-              f"bulk viscosity, {1e6 * t_off / n_el:.3f} without; material stress alone "
+              f"bulk viscosity ({1e6 * t_fresh / n_el:.3f} when it evaluates c_d and L_e, "
+              f"{1e6 * t_kept / n_el:.3f} when it keeps them, one call in {interval} evaluates), "
+              f"{1e6 * t_off / n_el:.3f} without; material stress alone "
               f"{1e6 * t_mat / n_el:.3f} µs/element")
         figures[f"{n_el}_us_per_element_bulk_viscosity"] = 1e6 * t_on / n_el
+        figures[f"{n_el}_us_per_element_bulk_viscosity_evaluating"] = 1e6 * t_fresh / n_el
+        figures[f"{n_el}_us_per_element_bulk_viscosity_keeping"] = 1e6 * t_kept / n_el
         figures[f"{n_el}_us_per_element_no_bulk_viscosity"] = 1e6 * t_off / n_el
         figures[f"{n_el}_us_per_element_material_only"] = 1e6 * t_mat / n_el
     print(json.dumps(figures))
