@@ -192,3 +192,17 @@ def test_numerical_failure_names_the_time(tmp_path):
     scene = replace(PaperScene(), gravity_m_s2=100.0)
     with pytest.raises(NumericalFailure, match=r"t = "):
         run_case(scene=scene, out_dir=tmp_path, **CASE)
+
+
+def test_atomic_write_replaces_whole_files_with_ordinary_permissions(tmp_path):
+    import os
+
+    from seatfem.study.outputs import atomic_write_text
+
+    path = atomic_write_text(tmp_path / "a.txt", "first")
+    atomic_write_text(path, "second")
+    assert path.read_text() == "second"
+    assert [p.name for p in tmp_path.iterdir()] == ["a.txt"]          # no temporary left
+    umask = os.umask(0)
+    os.umask(umask)
+    assert path.stat().st_mode & 0o777 == 0o666 & ~umask

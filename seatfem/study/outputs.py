@@ -36,12 +36,17 @@ HISTORY_COLUMNS = ("time_s", "step", "increment", "time_step_s", *SENSOR_COLUMNS
                    "energy_scale_J")
 
 
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+
+
 def atomic_write_bytes(path: str | Path, data: bytes) -> Path:
     """Write ``data`` to ``path`` atomically (temporary file in the same directory, fsync,
-    :func:`os.replace`)."""
+    :func:`os.replace`), with the permissions an ordinary new file gets (``0666 & ~umask``)."""
     path = Path(path)
     handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
+        os.chmod(temporary, 0o666 & ~_UMASK)          # mkstemp makes it private (0600)
         with os.fdopen(handle, "wb") as stream:
             stream.write(data)
             stream.flush()
