@@ -116,7 +116,8 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--mesh-size", type=float, default=None,
                      help="far-field element size, m (0.012; 0.03 with --quick)")
     run.add_argument("--integrator", default="explicit", choices=("auto", "explicit", "implicit"),
-                     help="central differences (default) or HHT-alpha")
+                     help="explicit: central differences (default); implicit: HHT-alpha; "
+                          "auto: not available yet")
     run.add_argument("--quick", action="store_true", help="coarse mesh, few cycles and outputs")
     run.add_argument("--resume", action="store_true", help="go on from the checkpoint in --out")
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
