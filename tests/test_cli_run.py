@@ -30,7 +30,7 @@ def test_quick_run_writes_the_outputs(tmp_path):
     for name in ("history.csv", "summary.json", "fields.pvd", "checkpoint.pkl"):
         assert (tmp_path / name).exists(), name
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert summary["inputs"] | {"quick": True} == summary["inputs"]
+    assert summary["inputs"]["quick"] is True and summary["inputs"]["mesh_size_m"] == 0.03
     assert summary["inputs"]["cushion"] == "elastic20000" and summary["inputs"]["cycles"] == 1
     assert "B amplitude" in result.stdout
     # the same inputs resume (nothing left to run); other inputs are refused with exit 2
