@@ -83,8 +83,9 @@ class Body:
     thickness : float
         Out-of-plane depth in m (> 0).
     bulk_viscosity : BulkViscosity or None
-        Default ``BulkViscosity()`` (b₁ = 0.06, b₂ = 1.2); None switches it off. It only acts
-        when the velocity is nonzero, so static solutions are unaffected.
+        Default ``BulkViscosity()`` (b₁ = 0.06, b₂ = 1.2, wave speed and element length
+        re-evaluated every 10 calls and kept in the state in between); None switches it off.
+        It only acts when the velocity is nonzero, so static solutions are unaffected.
     """
 
     def __init__(self, mesh, part: str, element: Element, material, thickness: float = 1.0,
