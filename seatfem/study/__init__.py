@@ -1,4 +1,4 @@
-"""The paper's study: the seat model, its cushions, the settle and the sensors.
+"""The paper's study: the seat model, its cushions, the settle, the sensors and one run.
 
 The settle lives in :mod:`seatfem.study.settle` (``from seatfem.study.settle import settle``;
 the package does not re-export the function, so that the module keeps its name).
@@ -7,7 +7,8 @@ the package does not re-export the function, so that the module keeps its name).
 from seatfem.study.cushions import Cushion
 from seatfem.study.seat_model import SeatModel, build_seat_model
 from seatfem.study.sensors import SeatSensors, SensorReading
+from seatfem.study.run import RunResult, run_case
 from seatfem.study.settle import SettledState
 
 __all__ = ["Cushion", "SeatModel", "build_seat_model", "SeatSensors", "SensorReading",
-           "SettledState"]
+           "SettledState", "RunResult", "run_case"]
