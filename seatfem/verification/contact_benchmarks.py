@@ -90,12 +90,6 @@ def contact_patch_test():
 
 
 
-def _node_dofs(model: Model, nodes: np.ndarray, component: int) -> np.ndarray:
-    """Generalised dofs of ``nodes`` (free, non-rigid) along ``component``, (k,)."""
-    position = np.searchsorted(model.dofs.free_nodes, nodes)
-    return 2 * position + component
-
-
 def sliding_block_model(friction: float, gravity=(0.0, -G), nx: int = 5, height: float = 0.02,
                         damping_ratio: float = 0.0, E: float = 2.0e6, width: float = 0.1,
                         elastic_floor: bool = False):
@@ -131,7 +125,7 @@ def sliding_block_model(friction: float, gravity=(0.0, -G), nx: int = 5, height:
                   dirichlet=[Dirichlet(floor_nodes, 0), Dirichlet(floor_nodes, 1)])
     block = mesh.part_nodes("block")
     q0 = np.zeros(model.n_dof)
-    q0[_node_dofs(model, block, 1)] = gravity[1] * rho * width * height / (penalty * width)
+    q0[model.dofs.node_dofs(block, 1)] = gravity[1] * rho * width * height / (penalty * width)
     return model, contact, block, q0
 
 
@@ -140,7 +134,7 @@ def _centre_of_mass_history(model, block, start, end_time, interval=1.0e-3):
     from seatfem.integrators.central_difference import CentralDifference
 
     weights = model.nodal_mass[block] / model.nodal_mass[block].sum()
-    dx = _node_dofs(model, block, 0)
+    dx = model.dofs.node_dofs(block, 0)
     rows = [(start.time, weights @ start.q[dx], weights @ start.qdot[dx])]
 
     def record(snapshot):
@@ -156,7 +150,7 @@ def _launch(model, block, q0, v0):
     from seatfem.integrators.solution import initial_state
 
     qdot = np.zeros(model.n_dof)
-    qdot[_node_dofs(model, block, 0)] = v0
+    qdot[model.dofs.node_dofs(block, 0)] = v0
     return initial_state(model, q0, qdot)
 
 
