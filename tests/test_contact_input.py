@@ -76,3 +76,17 @@ def test_deep_penetration_warns_once_with_node_time_and_step():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         contact.force(x, 0.0, contact.initial_state(), time=1.6, step=8)   # not repeated
+
+
+def test_penetration_warning_takes_time_and_step_from_the_state_clock():
+    import dataclasses
+
+    contact, points = flat_master()
+    x = points.copy()
+    node = int(contact.slave_nodes[1])
+    x[node, 1] -= 0.6 * contact.element_size[1]
+    start = dataclasses.replace(contact.initial_state(), time=1.0, increment=3)
+    with pytest.warns(PenetrationWarning, match=rf"slave node {node} .* at t = 1.25 s, step 4"):
+        _, trial = contact.force(x, 0.25, start)
+    assert (trial.time, trial.increment) == (1.25, 4)
+    assert (start.time, start.increment) == (1.0, 3)   # the given state is not changed

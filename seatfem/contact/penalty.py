@@ -157,7 +157,8 @@ class PenaltyContact:
         """Contact force on every node, ``(n_points, 2)`` N, and the trial state.
 
         ``x`` are the current positions ``(n_points, 2)``; ``state`` is not changed.
-        ``time`` and ``step`` only label penetration warnings.
+        ``time`` and ``step`` only label penetration warnings; without them the labels come from
+        the state's own clock (``state.time + dt``, ``state.increment + 1``).
         """
         f, _, trial = self._evaluate(x, dt, state, with_tangent=False, time=time, step=step)
         return f, trial
@@ -208,12 +209,14 @@ class PenaltyContact:
         if v.size:
             self._vertex_pairs(x, dt, state, v, seg[v], at_start[v], neighbour[v], out,
                                with_tangent)
+        t_new, n_new = state.time + dt, state.increment + 1
         if self.warn_penetration:
-            self._check_penetration(out.gap, time, step)
+            self._check_penetration(out.gap, t_new if time is None else time,
+                                    n_new if step is None else step)
         length, arc, _ = self.surface.arc_length(x)
         trial = ContactState(out.segment, out.stick_xi, out.slip, out.dissipation, out.status,
                              out.gap, out.normal, out.tangential, out.slave_force, length, arc,
-                             out.damping_work)
+                             out.damping_work, t_new, n_new)
         f = scatter_forces(self.n_points, *out.stacked_forces())
         if not with_tangent:
             return f, None, trial

@@ -34,6 +34,9 @@ class ContactState:
     a stick point that the slave leaves behind on another segment is carried over to the new
     segment with them, so the carry-over is a constant of the next call (and its tangent exact).
     ``damping_work`` (k,) J accumulates the work done by the normal contact damping.
+    ``time`` (s) and ``increment`` count the history: a call with increment ``dt`` from a state
+    returns a trial state at ``time + dt``, ``increment + 1``, so warnings can say when they
+    happened without the caller passing the time.
     """
 
     segment: np.ndarray
@@ -48,6 +51,8 @@ class ContactState:
     master_length: np.ndarray
     master_arc: np.ndarray
     damping_work: np.ndarray
+    time: float = 0.0
+    increment: int = 0
 
     @classmethod
     def empty(cls, k: int, master_length: np.ndarray, master_arc: np.ndarray) -> "ContactState":
