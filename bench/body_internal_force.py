@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import time
 
 import numpy as np
 
@@ -22,16 +21,7 @@ from seatfem.elements import Quad4R
 from seatfem.mesh import rectangle
 from seatfem.model.body import Body
 from seatfem.materials import saf6060_foam
-
-
-def median_time(fun, repeats: int) -> float:
-    fun()
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fun()
-        times.append(time.perf_counter() - start)
-    return float(np.median(times))
+from timing import median_seconds
 
 
 def main() -> None:
@@ -54,12 +44,12 @@ def main() -> None:
         state = with_bv.initial_state()
         kept = with_bv.internal_force(u, v, 1e-5, state)[1]            # keeps c_d and L_e
         F = with_bv.deformation_gradient(u)
-        t_fresh = median_time(lambda: with_bv.internal_force(u, v, 1e-5, state), args.repeats)
-        t_kept = median_time(lambda: with_bv.internal_force(u, v, 1e-5, kept), args.repeats)
+        t_fresh = median_seconds(lambda: with_bv.internal_force(u, v, 1e-5, state), args.repeats, warm_up=True)
+        t_kept = median_seconds(lambda: with_bv.internal_force(u, v, 1e-5, kept), args.repeats, warm_up=True)
         interval = with_bv.bulk_viscosity.wave_speed_interval
         t_on = (t_fresh + (interval - 1) * t_kept) / interval
-        t_off = median_time(lambda: without.internal_force(u, v, 1e-5, state), args.repeats)
-        t_mat = median_time(lambda: with_bv.material.first_piola_kirchhoff(F), args.repeats)
+        t_off = median_seconds(lambda: without.internal_force(u, v, 1e-5, state), args.repeats, warm_up=True)
+        t_mat = median_seconds(lambda: with_bv.material.first_piola_kirchhoff(F), args.repeats, warm_up=True)
         n_el = with_bv.n_elements
         print(f"{n_el} Quad4R elements: internal_force {1e6 * t_on / n_el:.3f} µs/element with "
               f"bulk viscosity ({1e6 * t_fresh / n_el:.3f} when it evaluates c_d and L_e, "

@@ -51,6 +51,7 @@ from seatfem.mesh import CellBlock, Mesh, rectangle  # noqa: E402
 from seatfem.model import Body, Dirichlet, Model, NodalLoad  # noqa: E402
 from seatfem.model.element_kernels import component_major  # noqa: E402
 from seatfem.model.time_step import quad_time_steps  # noqa: E402
+from timing import median_seconds
 
 
 
@@ -111,16 +112,6 @@ class TimedSystem:
         return call
 
 
-def median(fun, repeats: int) -> float:
-    fun()
-    samples = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fun()
-        samples.append(time.perf_counter() - start)
-    return float(np.median(samples))
-
-
 def deformation_gradients(body, u: np.ndarray) -> np.ndarray:
     """``F = I + Σ_a u_a ⊗ ∇₀N_a`` at the body's quadrature points, ``(n_el, n_qp, 3, 3)`` with
     ``F_zz = 1``, from the nodal displacements ``u (n_points, 2)`` (computed here, independently
@@ -142,13 +133,13 @@ def body_call(body, u, w, dt, body_state, repeats: int) -> float:
     bulk viscosity's scales (one in ``wave_speed_interval``) and those that keep them."""
     bv = body.bulk_viscosity
     if bv is None:
-        return median(lambda: body.internal_force(u, w, dt, body_state), repeats)
+        return median_seconds(lambda: body.internal_force(u, w, dt, body_state), repeats, warm_up=True)
     kept = dataclasses.replace(body_state, wave_speed_age=0)
     if kept.wave_speed is None:
         kept = body.internal_force(u, w, dt, body_state)[1]
     fresh = dataclasses.replace(body_state, wave_speed=None)
-    t_kept = median(lambda: body.internal_force(u, w, dt, kept), repeats)
-    t_fresh = median(lambda: body.internal_force(u, w, dt, fresh), repeats)
+    t_kept = median_seconds(lambda: body.internal_force(u, w, dt, kept), repeats, warm_up=True)
+    t_fresh = median_seconds(lambda: body.internal_force(u, w, dt, fresh), repeats, warm_up=True)
     n = bv.wave_speed_interval
     return (t_fresh + (n - 1) * t_kept) / n
 
@@ -171,18 +162,19 @@ def breakdown(model, state, repeats: int) -> dict[str, float]:
     dt = state.time_step
     u, w = model.dofs.nodal(q), model.dofs.nodal_velocity(q, v)
     x = model.current_positions(q)
-    parts = {"model_internal_force": median(lambda: model.internal_force(q, v, dt, s), repeats)}
+    parts = {"model_internal_force": median_seconds(lambda: model.internal_force(q, v, dt, s), repeats, warm_up=True)}
     material = bodies = kinematics = at_rest = scatter = 0.0
     for body, body_state in zip(model.bodies, s.bodies):
         F = deformation_gradients(body, u)
-        material += median(lambda: body.material.first_piola_kirchhoff(F, body_state.material, dt),
-                           repeats)
+        material += median_seconds(
+            lambda: body.material.first_piola_kirchhoff(F, body_state.material, dt), repeats,
+            warm_up=True)
         bodies += body_call(body, u, w, dt, body_state, repeats)
-        kinematics += median(lambda: body.deformation_gradient(u), repeats)
-        at_rest += median(lambda: body.internal_force(u, None, dt, body_state), repeats)
+        kinematics += median_seconds(lambda: body.deformation_gradient(u), repeats, warm_up=True)
+        at_rest += median_seconds(lambda: body.internal_force(u, None, dt, body_state), repeats, warm_up=True)
         fe = np.ones((2,) + body.cells.T.shape)
-        scatter += median(lambda: body.scatter.vector(fe), repeats)
-    contact = sum(median(lambda: c.force(x, dt, cs), repeats)
+        scatter += median_seconds(lambda: body.scatter.vector(fe), repeats, warm_up=True)
+    contact = sum(median_seconds(lambda: c.force(x, dt, cs), repeats, warm_up=True)
                   for c, cs in zip(model.contacts, s.contacts))
     parts["material"] = material
     parts["body_rest"] = bodies - material        # kinematics, hourglass, bulk viscosity, scatter
@@ -192,8 +184,8 @@ def breakdown(model, state, repeats: int) -> dict[str, float]:
     parts["body_other"] = at_rest - material - kinematics - scatter
     parts["contact"] = contact
     parts["model_reduction"] = parts["model_internal_force"] - bodies - contact
-    parts["loads_and_bcs"] = median(lambda: (model.external_force(q, 0.0), model.prescribed(0.0)),
-                                    repeats)
+    parts["loads_and_bcs"] = median_seconds(
+        lambda: (model.external_force(q, 0.0), model.prescribed(0.0)), repeats, warm_up=True)
     return parts
 
 

@@ -14,9 +14,7 @@ from __future__ import annotations
 
 import argparse
 import json
-import statistics
 import tempfile
-import time
 import warnings
 from pathlib import Path
 
@@ -27,15 +25,7 @@ from seatfem.viz.charts import render_combined, render_pressure_chart
 from seatfem.viz.cycle import record_cycle
 from seatfem.viz.fields import render_field
 from seatfem.viz.frame import seat_frame
-
-
-def median_seconds(action, repeats: int) -> float:
-    times = []
-    for _ in range(repeats):
-        start = time.perf_counter()
-        action()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+from timing import median_seconds
 
 
 def main() -> None:
