@@ -22,6 +22,16 @@ from seatfem.model.amplitudes import Amplitude, Constant
 from seatfem.model.rigid import RigidBody
 
 
+_AXES = ("0 (x)", "1 (y)", "2 (rotation)")
+
+
+def _check_component(component: int, n_allowed: int, what: str) -> None:
+    """InputError unless ``component`` is one of the first ``n_allowed`` of x, y, rotation."""
+    if component not in range(n_allowed):
+        allowed = ", ".join(_AXES[:n_allowed - 1]) + " or " + _AXES[n_allowed - 1]
+        raise InputError(f"{what}: component = {component} must be {allowed}")
+
+
 def _node_array(nodes, what: str) -> np.ndarray:
     arr = np.unique(np.asarray(nodes, dtype=np.int64).ravel())
     if arr.size == 0:
@@ -52,8 +62,7 @@ class Dirichlet:
 
     def __post_init__(self):
         object.__setattr__(self, "nodes", _node_array(self.nodes, f"Dirichlet '{self.name}'"))
-        if self.component not in (0, 1):
-            raise InputError(f"Dirichlet '{self.name}': component = {self.component} must be 0 (x) or 1 (y)")
+        _check_component(self.component, 2, f"Dirichlet '{self.name}'")
 
 
 @dataclass(frozen=True)
@@ -65,9 +74,7 @@ class RigidDirichlet:
     amplitude: Amplitude = field(default_factory=lambda: Constant(0.0))
 
     def __post_init__(self):
-        if self.component not in (0, 1, 2):
-            raise InputError(f"RigidDirichlet on '{self.body.name}': component = {self.component} "
-                             "must be 0 (x), 1 (y) or 2 (rotation)")
+        _check_component(self.component, 3, f"RigidDirichlet on '{self.body.name}'")
 
 
 @dataclass(frozen=True)
@@ -82,8 +89,7 @@ class NodalLoad:
 
     def __post_init__(self):
         object.__setattr__(self, "nodes", _node_array(self.nodes, f"NodalLoad '{self.name}'"))
-        if self.component not in (0, 1):
-            raise InputError(f"NodalLoad '{self.name}': component = {self.component} must be 0 (x) or 1 (y)")
+        _check_component(self.component, 2, f"NodalLoad '{self.name}'")
 
 
 @dataclass(frozen=True)
@@ -96,6 +102,4 @@ class RigidLoad:
     amplitude: Amplitude = field(default_factory=lambda: Constant(1.0))
 
     def __post_init__(self):
-        if self.component not in (0, 1, 2):
-            raise InputError(f"RigidLoad on '{self.body.name}': component = {self.component} "
-                             "must be 0 (x), 1 (y) or 2 (moment)")
+        _check_component(self.component, 3, f"RigidLoad on '{self.body.name}'")
