@@ -19,6 +19,7 @@ With ``element="quad"`` the triangles of the frontal mesher are recombined into 
 
 from __future__ import annotations
 
+import threading
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -125,9 +126,13 @@ def add_size_field(scene: "PaperScene", roles: dict[str, list[int]], mesh_size: 
 
 
 def _session():
-    """Open gmsh quietly (no terminal output, one thread); the caller must ``gmsh.finalize()``."""
+    """Open gmsh quietly (no terminal output, one thread); the caller must ``gmsh.finalize()``.
+
+    Outside the main thread (a thread pool, a Dask worker) gmsh must not install its SIGINT
+    handler: Python allows signal handlers only in the main thread."""
     import gmsh
-    gmsh.initialize(readConfigFiles=False)
+    gmsh.initialize(readConfigFiles=False,
+                    interruptible=threading.current_thread() is threading.main_thread())
     gmsh.option.setNumber("General.Terminal", 0)
     gmsh.option.setNumber("General.NumThreads", 1)
 
