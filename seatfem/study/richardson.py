@@ -1,0 +1,138 @@
+"""Richardson extrapolation over three refinements, with the observed order and the GCI.
+
+A quantity computed with a discretisation of size ``h`` behaves, once ``h`` is small enough
+(the *asymptotic range*), as
+
+.. math::  \\varphi(h) = \\varphi_0 + C\\,h^p .
+
+Three values ``φ1, φ2, φ3`` at sizes ``h1 < h2 < h3`` (fine to coarse) fix the three unknowns.
+With ``ε21 = φ2 − φ1`` and ``ε32 = φ3 − φ2``, the order ``p`` solves
+
+.. math::  \\frac{\\varepsilon_{32}}{\\varepsilon_{21}}
+           = \\frac{h_3^p - h_2^p}{h_2^p - h_1^p},
+
+whose right side grows monotonically with ``p`` (any refinement ratios; for a constant ratio
+``r`` it is ``r^p``). Then ``φ0 = φ1 − ε21 h1^p / (h2^p − h1^p)`` and the *grid convergence
+index* of the fine value (Roache; Celik et al. 2008, J. Fluids Eng. 130, 078001) is
+
+.. math::  \\mathrm{GCI} = F_s \\frac{|\\varepsilon_{21}/\\varphi_1|}{(h_2/h_1)^p - 1},
+           \\quad F_s = 1.25 .
+
+When the differences change sign (oscillatory), or do not shrink fast enough for a positive
+order (``p ≤ 0``: not yet in the asymptotic range), there is no extrapolation: the finest value
+is kept and its uncertainty is the largest relative spread of the three values.
+
+>>> r = richardson((0.01, 0.02, 0.04), (1.0 + 0.01**2, 1.0 + 0.02**2, 1.0 + 0.04**2))
+>>> round(r.order, 6), round(r.extrapolated, 9), r.behaviour
+(2.0, 1.0, 'monotone')
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from scipy.optimize import brentq
+
+from seatfem.errors import InputError
+
+#: Safety factor of the GCI for three-grid studies.
+SAFETY_FACTOR = 1.25
+#: Orders searched for, |p| ≤ this.
+MAX_ORDER = 20.0
+
+
+@dataclass(frozen=True)
+class Richardson:
+    """The result of :func:`richardson`.
+
+    Attributes
+    ----------
+    sizes, values : tuple of 3 floats
+        Fine to coarse.
+    order : float
+        Observed order ``p`` (NaN when oscillatory or not converging).
+    extrapolated : float
+        ``φ0`` (the finest value when there is no extrapolation).
+    uncertainty : float
+        Relative uncertainty of ``extrapolated``: the GCI of the fine value, or the relative
+        spread of the three values when there is no extrapolation.
+    behaviour : {"monotone", "oscillatory", "not converging", "constant"}
+    """
+
+    sizes: tuple[float, float, float]
+    values: tuple[float, float, float]
+    order: float
+    extrapolated: float
+    uncertainty: float
+    behaviour: str
+
+    def relative_error(self, value: float) -> float:
+        """``|value − φ0| / |φ0|``."""
+        return abs(value - self.extrapolated) / abs(self.extrapolated)
+
+    def as_dict(self) -> dict:
+        return {"sizes": list(self.sizes), "values": list(self.values), "order": self.order,
+                "extrapolated": self.extrapolated, "uncertainty": self.uncertainty,
+                "behaviour": self.behaviour}
+
+
+def _ratio(p: float, h1: float, h2: float, h3: float) -> float:
+    """``(h3^p − h2^p)/(h2^p − h1^p)``; its limit ``ln(h3/h2)/ln(h2/h1)`` at p = 0."""
+    if abs(p) < 1e-12:
+        return math.log(h3 / h2) / math.log(h2 / h1)
+    return (h3 ** p - h2 ** p) / (h2 ** p - h1 ** p)
+
+
+def observed_order(sizes, values) -> float:
+    """The ``p`` of the module docstring for ``ε32/ε21 > 0`` (may be ≤ 0), else NaN."""
+    (h1, h2, h3), (f1, f2, f3) = sizes, values
+    e21, e32 = f2 - f1, f3 - f2
+    if e21 == 0.0 or e32 == 0.0 or e32 / e21 <= 0.0:
+        return math.nan
+    target = math.log(e32 / e21)
+    g = lambda p: math.log(_ratio(p, h1, h2, h3)) - target  # noqa: E731
+    if g(-MAX_ORDER) > 0.0 or g(MAX_ORDER) < 0.0:
+        return math.nan
+    return float(brentq(g, -MAX_ORDER, MAX_ORDER, xtol=1e-12))
+
+
+def richardson(sizes, values, safety: float = SAFETY_FACTOR) -> Richardson:
+    """Extrapolate three values to ``h → 0`` (see the module docstring).
+
+    Parameters
+    ----------
+    sizes : sequence of 3 floats
+        Discretisation sizes (any order; they are sorted fine to coarse with their values).
+    values : sequence of 3 floats
+        The quantity at those sizes (the finest non-zero).
+    safety : float
+        ``F_s`` of the GCI.
+
+    Returns
+    -------
+    Richardson
+    """
+    if len(sizes) != 3 or len(values) != 3:
+        raise InputError(f"sizes = {list(sizes)!r} is not allowed: must be three sizes with "
+                         "three values")
+    pairs = sorted(zip((float(h) for h in sizes), (float(v) for v in values)))
+    (h1, h2, h3), (f1, f2, f3) = zip(*pairs)
+    if not (0.0 < h1 < h2 < h3) or not all(map(math.isfinite, (f1, f2, f3))):
+        raise InputError(f"sizes = {list(sizes)!r} is not allowed: must be three distinct "
+                         "sizes > 0 with finite values")
+    if f1 == 0.0:
+        raise InputError("values = ... is not allowed: the finest value must be non-zero")
+    sizes, values = (h1, h2, h3), (f1, f2, f3)
+    spread = max(abs(f - f1) for f in values) / abs(f1)
+    if f1 == f2 == f3:
+        return Richardson(sizes, values, math.nan, f1, 0.0, "constant")
+    p = observed_order(sizes, values)
+    if math.isnan(p):
+        return Richardson(sizes, values, p, f1, spread, "oscillatory")
+    if p <= 0.0:
+        return Richardson(sizes, values, p, f1, spread, "not converging")
+    e21 = f2 - f1
+    extrapolated = f1 - e21 * h1 ** p / (h2 ** p - h1 ** p)
+    gci = safety * abs(e21 / f1) / ((h2 / h1) ** p - 1.0)
+    return Richardson(sizes, values, p, extrapolated, gci, "monotone")
