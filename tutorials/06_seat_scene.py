@@ -121,8 +121,8 @@ dt = seat.model.stable_time_step(np.zeros(seat.model.n_dof), seat.model.initial_
 print(f"stable step {dt:.3g} s → {scene.settle_time_s / (0.9 * dt):,.0f} explicit increments for "
       f"{scene.settle_time_s:g} s of settle")
 
-# On the default mesh the step is about 2.6e-5 s: some 640 000 increments, an hour and a half
-# of wall time. `seatfem.study.settle.settle` instead reaches the same equilibrium by a chain of
+# On the default mesh the step starts near 3e-5 s and shrinks as the foam is compressed: more
+# than half a million increments, over an hour of wall time. `seatfem.study.settle.settle` instead reaches the same equilibrium by a chain of
 # static solves, none of them singular:
 #
 # 1. **hold and lower** — the IT and the femur are held in y and moved down through the gap into
