@@ -1,0 +1,275 @@
+"""Speed versus accuracy on the paper scene: references, errors, fronts, fits and the goals.
+
+Reads the points that ``bench/speed_accuracy_reference.py`` ran
+(``bench/results/speed_accuracy_runs.jsonl``; ``--run`` runs the missing ones first) and writes
+``bench/results/speed_accuracy.json``:
+
+* **references** per frequency (1, 20, 50 Hz) and for the settle: Richardson extrapolation
+  (:mod:`seatfem.study.richardson`) over the three finest meshes of the reference method
+  (explicit at 20 and 50 Hz, HHT with 80 increments a cycle at 1 Hz), for the steady B
+  amplitude, the steady peak B pressure and the steady peak von Mises near the IT (the settle:
+  settled B pressure and von Mises). A non-monotone sequence keeps the finest value, with the
+  spread as its uncertainty. At 1 Hz the HHT step error is added from the step sequence at
+  0.012 m (20/40/80/160 increments a cycle, Richardson in ``Δt ∝ 1/N``).
+* **points**: every run with its wall time and its relative error against the reference;
+* **fronts**: the Pareto front (no other point is both cheaper and more accurate) per frequency,
+  on the error of the B amplitude;
+* **fits**: cost of one vibration cycle against the mesh size, explicit (20 Hz) and HHT
+  (20 increments a cycle), ``cost ∝ h^b``, and of the settle;
+
+The cost of a point is the CPU time of its process (``cpu_s``; the machine is shared, and
+there the wall time mostly measures the others' load); the wall time is kept beside it.
+* **goals**: for each frequency, whether :func:`~seatfem.study.fidelity.choose_fidelity` lands
+  within 1.5× of the cheapest front point that meets the 2 % target; the full study's
+  estimated wall time on 2 cores at the chosen fidelity and its expected error.
+
+Run: ``python bench/speed_accuracy.py [--run]``. The last line printed is one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+
+from seatfem.study.fidelity import choose_fidelity
+from seatfem.study.richardson import richardson
+from speed_accuracy_reference import (RESULTS, load_runs, reference_points, run_missing,
+                                      sweep_points)
+
+OUT = RESULTS.parent / "speed_accuracy.json"
+TARGET = 0.02
+#: Quantity per case: (reference key, figures compared).
+VIBRATION_FIGURES = ("steady_amplitude_B_Pa", "steady_peak_B_Pa", "steady_peak_mises_IT_Pa")
+SETTLE_FIGURES = ("settled_pressure_B_Pa", "settled_mises_IT_Pa")
+#: The quantity each front is drawn for.
+FRONT_FIGURE = {"settle": "settled_pressure_B_Pa", "vibration": "steady_amplitude_B_Pa"}
+STUDY_FREQUENCIES = (0.1, 1.0, 10.0, 20.0, 50.0)
+STUDY_CUSHIONS = 3
+STUDY_CYCLES = 50
+CORES = 2
+
+
+def _matches(r: dict, **want) -> bool:
+    return all(r.get(k) == v for k, v in want.items())
+
+
+def _select(runs, **want) -> list[dict]:
+    return [r for r in runs if "failed" not in r and _matches(r, **want)]
+
+
+def _mesh_sequence(runs, figure: str, **want) -> dict | None:
+    """Richardson over the three finest Quad4R meshes of the runs matching ``want``."""
+    chosen = sorted(_select(runs, element="quad", penalty_scale=10.0, **want),
+                    key=lambda r: r["mesh_size_m"])[:3]
+    if len(chosen) < 3:
+        return None
+    return richardson([r["mesh_size_m"] for r in chosen], [r[figure] for r in chosen]).as_dict()
+
+
+def references(runs) -> dict:
+    """``{case: {figure: Richardson dict + "value"}}`` for "settle", "1", "20", "50" (Hz)."""
+    out = {"settle": {}}
+    for figure in SETTLE_FIGURES:
+        seq = _mesh_sequence(runs, figure, cycles=0)
+        if seq:
+            out["settle"][figure] = {**seq, "value": seq["extrapolated"]}
+    methods = {50.0: {"integrator": "explicit"}, 20.0: {"integrator": "explicit"},
+               1.0: {"integrator": "implicit", "increments_per_cycle": 80}}
+    for f, method in methods.items():
+        case = out.setdefault(f"{f:g}", {})
+        for figure in VIBRATION_FIGURES:
+            seq = _mesh_sequence(runs, figure, frequency_hz=f, cycles=_cycles(runs), **method)
+            if not seq:
+                continue
+            case[figure] = {**seq, "value": seq["extrapolated"]}
+            if method["integrator"] == "implicit":
+                case[figure].update(_step_correction(runs, f, figure, seq["extrapolated"]))
+    return out
+
+
+def _cycles(runs) -> int:
+    return max((r["cycles"] for r in runs), default=0)
+
+
+def _step_correction(runs, f: float, figure: str, mesh_value: float) -> dict:
+    """Add the HHT step error at 0.012 m: Richardson in Δt over the three finest steps there."""
+    seq = sorted(_select(runs, frequency_hz=f, integrator="implicit", mesh_size_m=0.012,
+                         element="quad", penalty_scale=10.0),
+                 key=lambda r: -r["increments_per_cycle"])
+    at80 = [r for r in seq if r["increments_per_cycle"] == 80]
+    if len(seq) < 3 or not at80:
+        return {}
+    steps = richardson([1.0 / r["increments_per_cycle"] for r in seq[:3]],
+                       [r[figure] for r in seq[:3]])
+    shift = steps.extrapolated - at80[0][figure]
+    return {"step_sequence": steps.as_dict(), "step_shift": shift, "value": mesh_value + shift}
+
+
+def label(r: dict) -> str:
+    """Short name of a point, e.g. ``explicit 12 mm`` or ``HHT/20 12 mm tri``."""
+    method = "explicit" if r["integrator"] == "explicit" else f"HHT/{r['increments_per_cycle']}"
+    extra = "" if r["element"] == "quad" else f" {r['element']}"
+    if r["penalty_scale"] != 10.0:
+        extra += f" penalty×{r['penalty_scale']:g}"
+    return f"{method} {1e3 * r['mesh_size_m']:g} mm{extra}"
+
+
+def errors(runs, refs) -> dict:
+    """Per case the points with their relative errors against the reference values."""
+    out = {}
+    for case, figures in refs.items():
+        if case == "settle":
+            mine = _select(runs, cycles=0)
+        else:
+            mine = _select(runs, frequency_hz=float(case), cycles=_cycles(runs))
+        points = []
+        for r in mine:
+            settle = case == "settle"
+            errs = {k: abs(r[k] - ref["value"]) / abs(ref["value"]) for k, ref in figures.items()}
+            points.append({"label": label(r), "integrator": r["integrator"],
+                           "mesh_size_m": r["mesh_size_m"], "element": r["element"],
+                           "increments_per_cycle": r["increments_per_cycle"],
+                           "penalty_scale": r["penalty_scale"],
+                           "cost_s": r["settle_cpu_s"] if settle else r["cpu_s"],
+                           "wall_s": r["settle_wall_s"] if settle else r["wall_s"],
+                           "load_average": r["load_average"],
+                           "cycle_cost_s": _cycle_cost(r), "settle_cost_s": r["settle_cpu_s"],
+                           "increment_cost_s": _cycle_cost(r) * r["cycles"] / r["increments"]
+                           if r["cycles"] else None,
+                           "stable_step_s": r["cycles"] / r["frequency_hz"] / r["increments"]
+                           if r["cycles"] and r["integrator"] == "explicit" else None,
+                           "cells": r["cells"], "errors": errs})
+        out[case] = points
+    return out
+
+
+def _cycle_cost(r: dict) -> float | None:
+    """CPU time of one vibration cycle of run ``r``, s."""
+    return (r["cpu_s"] - r["settle_cpu_s"]) / r["cycles"] if r["cycles"] else None
+
+
+def pareto_front(points: list[dict], figure: str) -> list[dict]:
+    """Points no other point beats in both cost and error, by increasing cost."""
+    usable = sorted((p for p in points if figure in p["errors"]), key=lambda p: p["cost_s"])
+    front, best = [], math.inf
+    for p in usable:
+        if p["errors"][figure] < best:
+            front.append(p)
+            best = p["errors"][figure]
+    return front
+
+
+def cost_fits(runs) -> dict:
+    """``cycle_cost_s ∝ h^b`` for explicit at 20 Hz and HHT/20 at 20 Hz, and the settle's
+    ``cost_s ∝ h^b`` (least squares in logs; CPU seconds)."""
+    fits = {}
+    for name, want in (("explicit", {"integrator": "explicit"}),
+                       ("implicit", {"integrator": "implicit", "increments_per_cycle": 20})):
+        pts = _select(runs, frequency_hz=20.0, element="quad", penalty_scale=10.0, **want)
+        pts = [r for r in pts if r["cycles"]]
+        if len(pts) < 2:
+            continue
+        h = np.array([r["mesh_size_m"] for r in pts])
+        c = np.array([_cycle_cost(r) for r in pts])
+        b, a = np.polyfit(np.log(h), np.log(c), 1)
+        fits[name] = {"exponent": float(b), "coefficient": float(math.exp(a)),
+                      "mesh_size_m": h.tolist(), "cycle_cost_s": c.tolist()}
+    settle = _select(runs, cycles=0, element="quad")
+    if len(settle) >= 2:
+        h = np.array([r["mesh_size_m"] for r in settle])
+        c = np.array([r["settle_cpu_s"] for r in settle])
+        b, a = np.polyfit(np.log(h), np.log(c), 1)
+        fits["settle"] = {"exponent": float(b), "coefficient": float(math.exp(a)),
+                          "mesh_size_m": h.tolist(), "cost_s": c.tolist()}
+    return fits
+
+
+def _same_choice(p: dict, chosen) -> bool:
+    return (p["integrator"] == chosen.integrator and p["element"] == "quad"
+            and p["penalty_scale"] == 10.0 and math.isclose(p["mesh_size_m"], chosen.mesh_size_m)
+            and p["increments_per_cycle"] == chosen.increments_per_cycle)
+
+
+def goals(points_by_case, fits) -> dict:
+    """The printed goals (see the module docstring)."""
+    per_frequency = {}
+    for case, points in points_by_case.items():
+        if case == "settle":
+            continue
+        figure = FRONT_FIGURE["vibration"]
+        meeting = [p for p in points if p["errors"].get(figure, math.inf) <= TARGET]
+        cheapest = min(meeting, key=lambda p: p["cost_s"], default=None)
+        chosen = choose_fidelity(float(case))
+        match = [p for p in points if _same_choice(p, chosen)]
+        entry = {"chosen": {"integrator": chosen.integrator, "mesh_size_m": chosen.mesh_size_m,
+                            "increments_per_cycle": chosen.increments_per_cycle,
+                            "expected_error": chosen.expected_error},
+                 "cheapest_meeting_target": cheapest and {k: cheapest[k] for k in
+                                                          ("label", "cost_s", "errors")}}
+        if match and cheapest:
+            m = match[0]
+            entry.update({"chosen_measured": {k: m[k] for k in ("label", "cost_s", "errors")},
+                          "cost_ratio": m["cost_s"] / cheapest["cost_s"],
+                          "within_1_5x": m["cost_s"] <= 1.5 * cheapest["cost_s"],
+                          "chosen_meets_target": m["errors"].get(figure, math.inf) <= TARGET})
+        else:
+            entry["note"] = "the chosen configuration was not measured" if cheapest else \
+                "no measured point meets the target"
+        per_frequency[case] = entry
+    return {"per_frequency": per_frequency, "study": study_estimate()}
+
+
+def study_estimate() -> dict:
+    """The full study at the chosen fidelities: 3 cushions × 5 frequencies × 50 cycles, two
+    cases at a time on 2 cores (CPU seconds / 2), from the cost model of
+    :mod:`seatfem.study.fidelity`."""
+    cases = []
+    for f in STUDY_FREQUENCIES:
+        chosen = choose_fidelity(f, cycles=STUDY_CYCLES)
+        cases.append({"frequency_hz": f, "integrator": chosen.integrator,
+                      "mesh_size_m": chosen.mesh_size_m,
+                      "increments_per_cycle": chosen.increments_per_cycle,
+                      "expected_error": chosen.expected_error,
+                      "case_wall_s": chosen.expected_wall_s})
+    total = STUDY_CUSHIONS * sum(c["case_wall_s"] for c in cases)
+    return {"cases": cases, "cpu_s": total, "wall_s_on_2_cores": total / CORES,
+            "wall_min_on_2_cores": total / CORES / 60.0,
+            "expected_error_max": max(c["expected_error"] for c in cases),
+            "note": "SAF 6060 costs for all three cushions; the elastic cushions settle slower"}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--run", action="store_true", help="run the missing points first")
+    args = parser.parse_args()
+    if args.run:
+        run_missing(reference_points() + sweep_points())
+    runs = load_runs()
+    refs = references(runs)
+    points = errors(runs, refs)
+    fronts = {case: [p["label"] for p in pareto_front(
+        pts, FRONT_FIGURE["settle" if case == "settle" else "vibration"])]
+        for case, pts in points.items()}
+    fits = cost_fits(runs)
+    result = {"target": TARGET, "cycles": _cycles(runs), "load_average_now": os.getloadavg(),
+              "references": refs, "points": points, "fronts": fronts, "fits": fits,
+              "goals": goals(points, fits),
+              "command": "python bench/speed_accuracy_reference.py --set all && "
+                         "python bench/speed_accuracy.py"}
+    OUT.write_text(json.dumps(result, indent=1) + "\n")
+    g = result["goals"]
+    print(json.dumps({
+        "within_1_5x": {c: e.get("within_1_5x") for c, e in g["per_frequency"].items()},
+        "cost_ratio": {c: e.get("cost_ratio") for c, e in g["per_frequency"].items()},
+        "study_wall_min_on_2_cores": g["study"]["wall_min_on_2_cores"],
+        "study_expected_error_max": g["study"]["expected_error_max"],
+        "fit_exponents": {k: v["exponent"] for k, v in fits.items()}}))
+
+
+if __name__ == "__main__":
+    main()
