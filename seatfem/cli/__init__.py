@@ -5,6 +5,10 @@
     seatfem run [--cushion C] [--frequency HZ] [--cycles N] [--settle S] [--mesh-size M]
                 [--integrator explicit|implicit] [--quick] [--resume] --out DIR
                                    one case: settle, then N cycles of base motion
+    seatfem study [--quick] [--cushions C ...] [--frequencies F ...] [--cycles N]
+                  [--mesh-size M] [--integrator auto|explicit|implicit]
+                  [--workers N | --scheduler ADDRESS] --out DIR
+                                   every cushion x frequency, and the claims table
 
 Each subcommand lives in its own module (:mod:`seatfem.cli.verify`, :mod:`seatfem.cli.figures`,
 :mod:`seatfem.cli.run`) with an ``add_parser(subparsers)`` that declares its options and the
@@ -17,7 +21,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from seatfem.cli import figures, run, verify
+from seatfem.cli import figures, run, study, verify
 from seatfem.cli.parser import Parser
 from seatfem.errors import InputError, NumericalFailure
 
@@ -29,6 +33,7 @@ def build_parser() -> argparse.ArgumentParser:
     verify.add_parser(sub)
     figures.add_parser(sub)
     run.add_parser(sub)
+    study.add_parser(sub)
     return parser
 
 

@@ -1,0 +1,359 @@
+"""The paper's study as a sweep: every cushion × every frequency, on any executor.
+
+:func:`run_study` runs :func:`~seatfem.study.run.run_case` once per :class:`Case`, each into
+``out_dir/<case.name>/``, on any :class:`concurrent.futures.Executor`: local processes by
+default (:func:`default_executor`), a thread pool, or a Dask cluster's
+``distributed.Client(address).get_executor()``. It keeps going whatever happens to one case:
+
+* a case whose ``summary.json`` was written with the inputs it would run with now is
+  **skipped** (its summary reused; nothing is submitted);
+* a case with a checkpoint of those inputs and no summary **resumes** from it;
+* a case that fails (a :class:`~seatfem.errors.NumericalFailure` or any other exception) is
+  recorded with its one-line error, and the others go on.
+
+After every case that ends, ``study.json`` and ``claims.md`` are rewritten atomically
+(:mod:`seatfem.study.study_files`), and one line on stderr says what happened, how many cases are
+done and the ETA. The claims table compares the summaries with the paper
+(:mod:`seatfem.study.claims`).
+
+>>> [c.name for c in study_cases(["saf6060"], [0.1, 20])]
+['saf6060_0.1hz', 'saf6060_20hz']
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import signal
+import sys
+import time as clock
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from seatfem.errors import InputError, check_range
+from seatfem.study.checkpoint import CHECKPOINT_NAME, load_checkpoint
+from seatfem.study.claims import ClaimCheck, case_name, check_claims
+from seatfem.study.cushions import Cushion
+from seatfem.study.run import run_case
+from seatfem.study.run_inputs import Options, Sampling, prepare_inputs
+from seatfem.study.study_files import (finished_summary, open_study_dir, read_summary,
+                                       write_study_files)
+
+#: The study's frequencies, Hz: the paper's five and the 30 Hz its abstract names.
+STUDY_FREQUENCIES_HZ = (0.1, 1.0, 10.0, 20.0, 30.0, 50.0)
+#: Where ``seatfem figures`` and the tutorials keep the study's runs (not under version control).
+FIGURES_STUDY_DIR = Path("runs") / "study"
+#: Cycles per case: the paper's 50, or 2 when ``quick``.
+STUDY_CYCLES, QUICK_CYCLES = 50, 2
+#: Local worker processes when neither ``executor`` nor ``workers`` is given.
+DEFAULT_WORKERS = 2
+#: Environment variables that keep each worker's BLAS and OpenMP to one thread (the workers
+#: are the parallelism; threads on top of them only compete for the same cores).
+THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+@dataclass(frozen=True)
+class Case:
+    """One case of the study: a cushion at a base frequency (Hz)."""
+
+    cushion: Cushion
+    frequency_hz: float
+
+    @property
+    def name(self) -> str:
+        """``"saf6060_0.1hz"``, ``"elastic20000_20hz"``: the case's directory name."""
+        return case_name(self.cushion.value, self.frequency_hz)
+
+
+def study_cases(cushions=tuple(Cushion), frequencies=STUDY_FREQUENCIES_HZ) -> list[Case]:
+    """Every cushion × every frequency, frequency-major (each frequency's cushions together);
+    repeats dropped.
+
+    Raises
+    ------
+    InputError
+        An unknown cushion, a frequency ≤ 0, or no case at all.
+    """
+    parsed = [Cushion.parse(c) if isinstance(c, str) else Cushion(c) for c in cushions]
+    hz = [check_range("frequency_hz", f, 0.0, low_open=True) for f in frequencies]
+    cases = list(dict.fromkeys(Case(c, f) for f in hz for c in parsed))
+    if not cases:
+        raise InputError("cases = [] is not allowed: give at least one cushion and one frequency")
+    return cases
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """The :func:`~seatfem.study.run.run_case` options every case of a study shares."""
+
+    quick: bool = False
+    cycles: int = STUDY_CYCLES
+    integrator: str = "auto"
+    mesh_size: float | None = None
+
+    def run_kwargs(self, case: Case) -> dict:
+        """Keyword arguments of ``run_case`` for ``case`` (without ``out_dir`` and ``resume``)."""
+        return {"cushion": case.cushion, "frequency_hz": case.frequency_hz,
+                "cycles": self.cycles, "mesh_size": self.mesh_size,
+                "integrator": self.integrator, "quick": self.quick, "progress": False}
+
+    def inputs(self, case: Case) -> dict:
+        """The inputs dict ``run_case`` would record for ``case`` (InputError on bad input)."""
+        _, inputs, _ = prepare_inputs(None, case.cushion, case.frequency_hz, self.cycles, None,
+                                      self.mesh_size, Options(integrator=self.integrator),
+                                      self.quick, Sampling.for_mode(self.quick))
+        return inputs
+
+
+@dataclass
+class CaseOutcome:
+    """How one case ended: ``status`` is ``"finished"``, ``"skipped"`` (done before with the
+    same inputs) or ``"failed"`` (then ``summary`` is None and ``error`` is one line)."""
+
+    case: Case
+    status: str
+    summary: dict | None
+    error: str | None
+    wall_s: float
+    resumed: bool = False
+
+
+@dataclass
+class StudyResult:
+    """What :func:`run_study` returns: the directory, one outcome per case (in the order of the
+    cases) and the claims checked on the summaries (in the paper's order 1..5)."""
+
+    out_dir: Path
+    outcomes: list[CaseOutcome]
+    claims: list[ClaimCheck] = field(default_factory=list)
+
+    @property
+    def failed(self) -> list[CaseOutcome]:
+        """The outcomes with status ``"failed"``."""
+        return [o for o in self.outcomes if o.status == "failed"]
+
+
+def one_line(exc: BaseException) -> str:
+    """``"NumericalFailure: inverted element at t = 15.2 s, step 40"``: an error in one line."""
+    text = " ".join(str(exc).split())
+    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+
+
+def run_one_case(case: Case, settings: RunSettings, case_dir: str | Path,
+                 inputs: dict) -> CaseOutcome:
+    """Run ``case`` into ``case_dir`` (resuming from a checkpoint of the same ``inputs``); what
+    a worker executes. Any exception becomes a ``"failed"`` outcome; Ctrl-C passes through."""
+    started = clock.perf_counter()
+    case_dir = Path(case_dir)
+    resume = False
+    if (case_dir / CHECKPOINT_NAME).exists():
+        try:
+            resume = load_checkpoint(case_dir, inputs) is not None
+        except InputError:
+            resume = False                   # other inputs or unreadable: start over
+    try:
+        result = run_case(**settings.run_kwargs(case), out_dir=case_dir, resume=resume)
+    except Exception as exc:                 # noqa: BLE001 — a failed case must not stop the study
+        return CaseOutcome(case, "failed", None, one_line(exc), clock.perf_counter() - started)
+    summary = read_summary(case_dir)         # as it reads back, like a skipped case's
+    return CaseOutcome(case, "finished", result.summary if summary is None else summary, None,
+                       clock.perf_counter() - started, result.resumed)
+
+
+def default_executor(workers: int = DEFAULT_WORKERS) -> ProcessPoolExecutor:
+    """``workers`` local processes, started fresh (``spawn``: no copy of this process's gmsh or
+    BLAS state). Submit inside :func:`single_threaded_workers` so that they start with one BLAS
+    thread each."""
+    check_range("workers", workers, 1)
+    return ProcessPoolExecutor(max_workers=int(workers),
+                               mp_context=multiprocessing.get_context("spawn"))
+
+
+@contextmanager
+def single_threaded_workers():
+    """Set :data:`THREAD_VARIABLES` to 1 (where unset) while the block runs, so that worker
+    processes started in it inherit them; restored afterwards."""
+    unset = [name for name in THREAD_VARIABLES if name not in os.environ]
+    os.environ.update({name: "1" for name in unset})
+    try:
+        yield
+    finally:
+        for name in unset:
+            os.environ.pop(name, None)
+
+
+def _duration(seconds: float) -> str:
+    minutes, s = divmod(int(round(seconds)), 60)
+    return f"{minutes} min {s} s" if minutes else f"{seconds:.1f} s"
+
+
+class _Progress:
+    """One stderr line per case that ends: the count done, what happened and the ETA (from the
+    wall time per case run so far in this study)."""
+
+    def __init__(self, total: int, show: bool):
+        self.total, self.show, self.done, self.ran = total, show, 0, 0
+        self.started = clock.perf_counter()
+
+    def report(self, outcome: CaseOutcome) -> None:
+        self.done += 1
+        self.ran += outcome.status != "skipped"
+        if not self.show:
+            return
+        name, wall = outcome.case.name, _duration(outcome.wall_s)
+        if outcome.status == "skipped":
+            what = f"skipped {name} (finished before with the same inputs)"
+        elif outcome.status == "failed":
+            what = f"FAILED {name} after {wall}: {outcome.error}"
+        else:
+            amplitude = (outcome.summary or {}).get("pressure_B", {}).get("amplitude_Pa")
+            b = f"B amplitude {amplitude:.4g} Pa" if amplitude is not None else "no vibration"
+            what = f"{'resumed' if outcome.resumed else 'finished'} {name} in {wall}: {b}"
+        left = self.total - self.done
+        eta = ""
+        if left and self.ran:
+            eta = f"; ETA {_duration((clock.perf_counter() - self.started) / self.ran * left)}"
+        print(f"seatfem study: [{self.done}/{self.total}] {what}{eta}", file=sys.stderr,
+              flush=True)
+
+
+def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto",
+              mesh_size=None, executor: Executor | None = None, workers: int | None = None,
+              progress: bool = True) -> StudyResult:
+    """Run the study's cases into ``out_dir`` (see the module docstring).
+
+    Parameters
+    ----------
+    out_dir : str or Path
+        The study's directory (created): ``study.json``, ``claims.md`` and one directory per case.
+    cases : list of Case, optional
+        Default :func:`study_cases` (3 cushions × 6 frequencies).
+    quick : bool
+        Quick runs (coarse mesh, few outputs).
+    cycles : int, optional
+        Cycles per case; default :data:`STUDY_CYCLES` (:data:`QUICK_CYCLES` when ``quick``).
+    integrator : {"auto", "explicit", "implicit"}
+    mesh_size : float, optional
+        Far-field element size, m (default: each case's own).
+    executor : concurrent.futures.Executor, optional
+        Where the cases run (left open); default :func:`default_executor` with ``workers``
+        processes (shut down at the end).
+    workers : int, optional
+        Local processes (≥ 1, default 2); not with ``executor``.
+    progress : bool
+        One stderr line per case that ends.
+
+    Returns
+    -------
+    StudyResult
+
+    Raises
+    ------
+    InputError
+        Bad input (checked for every case before any runs), or an ``out_dir`` that cannot be
+        written.
+    KeyboardInterrupt
+        Ctrl-C: the cases running stop at their last checkpoint; a rerun goes on.
+    """
+    cases = study_cases() if cases is None else list(dict.fromkeys(cases))
+    if not cases:
+        raise InputError("cases = [] is not allowed: give at least one case")
+    if executor is not None and workers is not None:
+        raise InputError(f"workers = {workers!r} is not allowed with an executor: give one")
+    if workers is not None:
+        check_range("workers", workers, 1)
+    if cycles is None:
+        cycles = QUICK_CYCLES if quick else STUDY_CYCLES
+    settings = RunSettings(bool(quick), cycles, integrator, mesh_size)
+    inputs = {case: settings.inputs(case) for case in cases}     # every case checked first
+    out = open_study_dir(out_dir)
+    study_inputs = {"cushions": list(dict.fromkeys(c.cushion.value for c in cases)),
+                    "frequencies_hz": list(dict.fromkeys(c.frequency_hz for c in cases)),
+                    "quick": settings.quick, "cycles": settings.cycles,
+                    "integrator": settings.integrator, "mesh_size_m": settings.mesh_size}
+    sweep = _Sweep(out, cases, study_inputs, _Progress(len(cases), progress))
+    for case in cases:
+        summary = finished_summary(out / case.name, inputs[case])
+        if summary is not None:
+            sweep.end(CaseOutcome(case, "skipped", summary, None, 0.0))
+    waiting = [c for c in cases if c not in sweep.outcomes]
+    sweep.write()
+    own = executor is None and bool(waiting)
+    if own:
+        executor = default_executor(DEFAULT_WORKERS if workers is None else workers)
+    try:
+        sweep.run(executor, waiting, settings, inputs, own)
+    finally:
+        if own:
+            executor.shutdown(wait=True, cancel_futures=True)
+    return sweep.result()
+
+
+class _Sweep:
+    """The outcomes of a study as they come in, and its files."""
+
+    def __init__(self, out: Path, cases: list[Case], inputs: dict, progress: _Progress):
+        self.out, self.cases, self.inputs, self.progress = out, cases, inputs, progress
+        self.outcomes: dict[Case, CaseOutcome] = {}
+
+    def end(self, outcome: CaseOutcome) -> None:
+        self.outcomes[outcome.case] = outcome
+        self.progress.report(outcome)
+
+    def run(self, executor, waiting, settings, inputs, own: bool) -> None:
+        """Submit the waiting cases and record each as it ends (files rewritten each time)."""
+        with single_threaded_workers():
+            futures = {executor.submit(run_one_case, c, settings, str(self.out / c.name),
+                                       inputs[c]): c for c in waiting}
+        try:
+            for future in as_completed(futures):
+                case = futures[future]
+                try:
+                    outcome = future.result()
+                except Exception as exc:          # noqa: BLE001 — the executor lost the case
+                    outcome = CaseOutcome(case, "failed", None, one_line(exc), 0.0)
+                self.end(outcome)
+                self.write()
+        except KeyboardInterrupt:
+            for future in futures:
+                future.cancel()
+            if own:
+                _interrupt_workers(executor)
+            self.write()
+            raise
+
+    def summaries(self) -> dict:
+        return {(o.case.cushion.value, o.case.frequency_hz): o.summary
+                for o in self.outcomes.values() if o.summary is not None}
+
+    def rows(self) -> list[dict]:
+        rows = []
+        for case in self.cases:
+            o = self.outcomes.get(case)
+            rows.append({"name": case.name, "cushion": case.cushion.value,
+                         "frequency_hz": case.frequency_hz,
+                         "status": "pending" if o is None else o.status,
+                         "error": None if o is None else o.error, "dir": case.name,
+                         "wall_s": None if o is None else o.wall_s})
+        return rows
+
+    def write(self) -> None:
+        write_study_files(self.out, self.inputs, self.rows(), check_claims(self.summaries()))
+
+    def result(self) -> StudyResult:
+        return StudyResult(self.out, [self.outcomes[c] for c in self.cases if c in self.outcomes],
+                           check_claims(self.summaries()))
+
+
+def _interrupt_workers(executor: ProcessPoolExecutor) -> None:
+    """Send SIGINT to our worker processes, so that each running case writes its rows and stops
+    at its last checkpoint (a terminal's Ctrl-C reaches them anyway; a SIGTERM to the study
+    does not). The pool keeps its processes in a private mapping; nothing happens without it."""
+    for process in list(getattr(executor, "_processes", {}).values()):
+        if process.is_alive():
+            try:
+                os.kill(process.pid, signal.SIGINT)
+            except OSError:
+                pass
