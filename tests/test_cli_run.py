@@ -50,14 +50,31 @@ def test_quick_run_writes_the_outputs(tmp_path):
     (["--settle", "-1"], "settle_time"),
     (["--mesh-size", "5"], "mesh_size"),
     (["--mesh-size", "0"], "mesh_size"),
-    (["--integrator", "auto"], "not available yet"),
     (["--integrator", "rk4"], "--integrator"),
+    (["--element", "hex"], "--element"),
+    (["--increments-per-cycle", "20"], "increments_per_cycle"),
+    (["--integrator", "implicit", "--increments-per-cycle", "0"], "increments_per_cycle"),
+    (["--integrator", "auto", "--accuracy", "2"], "accuracy_target"),
     (["--frequency", "fast"], "--frequency"),
 ], ids=lambda v: " ".join(v) if isinstance(v, list) else None)
 def test_bad_input_exits_2_with_one_line(tmp_path, args, words):
     result = run_cli(*args, "--out", str(tmp_path))
     assert result.returncode == 2
     one_error_line(result, words)
+
+
+def test_auto_runs_the_choosers_fidelity(tmp_path):
+    from seatfem.study.fidelity import choose_fidelity
+
+    result = run_cli("--quick", "--cycles", "0", "--frequency", "50", "--integrator", "auto",
+                     "--no-progress", "--out", str(tmp_path))
+    assert result.returncode == 0, result.stderr[-2000:]
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    chosen = choose_fidelity(50.0, cushion="saf6060", target=0.02, quick=True)
+    assert summary["fidelity"]["requested"] == "auto"
+    assert summary["fidelity"]["reason"] == chosen.reason
+    assert summary["inputs"]["integrator"] == chosen.integrator
+    assert summary["inputs"]["mesh_size_m"] == chosen.mesh_size_m
 
 
 def test_missing_out_exits_2():

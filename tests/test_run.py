@@ -2,6 +2,9 @@
 
 import json
 import math
+import sys
+import types
+import warnings
 import xml.etree.ElementTree as ElementTree
 from dataclasses import replace
 
@@ -9,12 +12,19 @@ import meshio
 import numpy as np
 import pytest
 
+from seatfem.elements import Quad4R
 from seatfem.errors import InputError, NumericalFailure
+from seatfem.materials import muscle, saf6060
+from seatfem.materials.stability import DruckerWarning
+from seatfem.mesh import CellBlock, Mesh, rectangle
+from seatfem.model import Body
 from seatfem.scene import PaperScene
 from seatfem.study.checkpoint import CHECKPOINT_NAME, load_checkpoint
+from seatfem.study.fidelity import Fidelity
 from seatfem.study.outputs import HISTORY_COLUMNS, SENSOR_COLUMNS, read_history
 from seatfem.study.run import run_case
-from seatfem.study.run_inputs import Sampling
+from seatfem.study.run_inputs import Options, Sampling, prepare_inputs, sampling_of
+from seatfem.study.strain_watch import StrainRangeWatch
 
 #: A quick case: coarse mesh, 20 outputs and 4 chunks a cycle, 2 cycles at 50 Hz.
 CASE = dict(cushion="saf6060", frequency_hz=50.0, cycles=2, quick=True, progress=False)
@@ -168,12 +178,50 @@ def test_implicit_matches_explicit_amplitude(tmp_path):
     assert implicit["pressure_B"]["amplitude_Pa"] == pytest.approx(
         explicit["pressure_B"]["amplitude_Pa"], rel=0.02)
     assert implicit["energy"]["error_fraction"] < 0.01
+    # by default one HHT increment per output: 20 a cycle, each a 20th of the period (more
+    # increments only where the step control cuts one that converged badly)
+    assert implicit["inputs"]["increments_per_cycle"] == 20
+    vibration = implicit["step_sizes"]["vibration"]
+    assert 20 <= vibration["increments"] <= 22
+    assert vibration["max_s"] == pytest.approx(1.0 / (20.0 * 20), rel=1e-12)
+
+
+def test_options_are_recorded(reference):
+    s = reference.summary
+    assert {k: s["inputs"][k] for k in ("integrator", "integrator_requested",
+                                        "increments_per_cycle", "accuracy_target", "element",
+                                        "penalty_scale", "prony", "moduli")} == {
+        "integrator": "explicit", "integrator_requested": "explicit",
+        "increments_per_cycle": None, "accuracy_target": None, "element": "quad",
+        "penalty_scale": 10.0, "prony": True, "moduli": "long-term"}
+    assert s["fidelity"] == {"requested": "explicit", "integrator": "explicit",
+                             "mesh_size_m": 0.03, "increments_per_cycle": None,
+                             "reason": "requested", "expected_error": None,
+                             "expected_wall_s": None, "overridden": []}
+    # the paper's muscle stays within ~2 % strain here, well inside its Drucker band
+    assert s["warnings"] == []
+
+
+@pytest.mark.parametrize("change, key", [
+    ({"element": "tri"}, "element"), ({"penalty_scale": 5.0}, "penalty_scale"),
+    ({"prony": False}, "prony"), ({"moduli": "instantaneous"}, "moduli"),
+    ({"integrator": "implicit"}, "increments_per_cycle"),   # the first differing key, sorted
+])
+def test_resume_with_other_options_is_refused(reference, change, key):
+    with pytest.raises(InputError, match=f"{key} = .*{key} = "):
+        run_case(out_dir=reference.out_dir, resume=True, **(CASE | change))
 
 
 @pytest.mark.parametrize("change, words", [
     ({"cushion": "foam"}, "cushion"), ({"frequency_hz": -1.0}, "frequency_hz"),
     ({"cycles": -1}, "cycles"), ({"cycles": 1.5}, "cycles"), ({"settle_time": 0.0}, "settle_time"),
     ({"mesh_size": 1.0}, "mesh_size"), ({"integrator": "rk4"}, "integrator"),
+    ({"element": "hex"}, "element"), ({"penalty_scale": 0.0}, "penalty_scale"),
+    ({"prony": "yes"}, "prony"), ({"moduli": "short-term"}, "moduli"),
+    ({"integrator": "implicit", "increments_per_cycle": 0}, "increments_per_cycle"),
+    ({"integrator": "implicit", "increments_per_cycle": 2.5}, "increments_per_cycle"),
+    ({"increments_per_cycle": 20}, "increments_per_cycle .*explicit"),
+    ({"integrator": "auto", "accuracy_target": 1.5}, "accuracy_target"),
 ])
 def test_bad_input(tmp_path, change, words):
     with pytest.raises(InputError, match=words):
@@ -206,3 +254,115 @@ def test_atomic_write_replaces_whole_files_with_ordinary_permissions(tmp_path):
     umask = os.umask(0)
     os.umask(umask)
     assert path.stat().st_mode & 0o777 == 0o666 & ~umask
+
+
+@pytest.fixture
+def chooser(monkeypatch):
+    """``seatfem.study.fidelity`` replaced by a fixed chooser that records its calls."""
+    calls = []
+
+    def choose_fidelity(frequency_hz, *, cushion="saf6060", target=0.02, quick=False):
+        calls.append((frequency_hz, cushion, target, quick))
+        return Fidelity("implicit", 0.03, 10, "a test choice", 0.01, 3.0)
+
+    monkeypatch.setitem(sys.modules, "seatfem.study.fidelity",
+                        types.SimpleNamespace(choose_fidelity=choose_fidelity))
+    return calls
+
+
+def test_auto_takes_the_choosers_integrator_mesh_and_increments(chooser):
+    sampling = Sampling.for_mode(True)
+    _, inputs, fidelity = prepare_inputs(None, "elastic15000", 0.1, 2, None, None,
+                                         Options("auto", accuracy_target=0.05), True, sampling)
+    assert chooser == [(0.1, "elastic15000", 0.05, True)]
+    assert fidelity == {"requested": "auto", "integrator": "implicit", "mesh_size_m": 0.03,
+                        "increments_per_cycle": 10, "reason": "a test choice",
+                        "expected_error": 0.01, "expected_wall_s": 3.0, "overridden": []}
+    # 10 increments a cycle, fewer than the 20 outputs: one output per increment
+    assert (inputs["integrator"], inputs["integrator_requested"], inputs["mesh_size_m"],
+            inputs["increments_per_cycle"], inputs["accuracy_target"]) == (
+        "implicit", "auto", 0.03, 10, 0.05)
+    assert sampling_of(inputs) == Sampling(10, 2, 2)
+    # what the caller gives wins over the chooser
+    _, inputs, fidelity = prepare_inputs(None, "saf6060", 1.0, 2, None, 0.02,
+                                         Options("auto", increments_per_cycle=50), True, sampling)
+    # 50 increments, more than the outputs: rounded up to a multiple of the 20 outputs
+    assert (inputs["mesh_size_m"], inputs["increments_per_cycle"]) == (0.02, 60)
+    assert sampling_of(inputs) == sampling
+    assert fidelity["overridden"] == ["mesh_size_m", "increments_per_cycle"]
+
+
+def test_auto_run_records_the_choice(chooser, tmp_path):
+    # one 50 Hz cycle with the chooser's 10 HHT increments: 10 rows, 2 frames
+    result = run_case(out_dir=tmp_path, integrator="auto", **(CASE | {"cycles": 1}))
+    assert len(result.rows) == 1 + 10 and result.summary["frames"] == 1 + 2
+    assert result.summary["step_sizes"]["vibration"]["max_s"] == pytest.approx(1.0 / 500.0)
+    assert result.summary["fidelity"]["requested"] == "auto"
+    assert result.summary["fidelity"]["reason"] == "a test choice"
+    assert result.summary["inputs"]["integrator"] == "implicit"
+    assert json.loads((tmp_path / "summary.json").read_text())["fidelity"] == (
+        result.summary["fidelity"])
+
+
+def _stretched_pair(stretch):
+    """Two real bodies (foam and muscle) on a 2×1 block, and ``q`` for a plane-strain stretch
+    ``diag(stretch, 1/stretch)`` of every node (volume kept)."""
+    mesh = rectangle(0.02, 0.01, 2, 1, part="cushion")
+    second = rectangle(0.02, 0.01, 2, 1, origin=(0.0, 0.02), part="muscle")
+    offset = mesh.n_points
+    mesh = Mesh(np.vstack([mesh.points, second.points]),
+                mesh.blocks + [CellBlock("quad4", second.blocks[0].cells + offset, "muscle")])
+    seat = types.SimpleNamespace(
+        model=types.SimpleNamespace(nodal_displacement=lambda q: q.reshape(-1, 2)),
+        cushion_body=Body(mesh, "cushion", Quad4R(), saf6060()),
+        muscle_body=Body(mesh, "muscle", Quad4R(), muscle()))
+    u = mesh.points * np.array([stretch - 1.0, 1.0 / stretch - 1.0])
+    return seat, u.ravel()
+
+
+def test_strain_watch_warns_once_per_material_and_step():
+    # the muscle's planar band ends at +0.306 nominal strain: 10 % is inside, 50 % outside
+    # (the foam is stable in this mode at both)
+    seat, q = _stretched_pair(1.1)
+    watch = StrainRangeWatch(seat)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        watch.check(q, "settle", 15.0)
+    assert watch.records == []
+    seat, q = _stretched_pair(1.5)
+    watch = StrainRangeWatch(seat)
+    with pytest.warns(DruckerWarning, match=r"in the muscle: 2 material points .* t = 15 s "
+                                            r"\(settle\), in mesh cells 2, 3$"):
+        watch.check(q, "settle", 15.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        watch.check(q, "settle", 15.5)          # the same material and step: counted only
+    with pytest.warns(DruckerWarning, match="vibration"):
+        watch.check(q, "vibration", 16.0)
+    assert [(r["body"], r["step"], r["checks_failed"], r["cells"]) for r in watch.records] == [
+        ("muscle", "settle", 2, [2, 3]), ("muscle", "vibration", 1, [2, 3])]
+    assert watch.records[0]["last_time_s"] == 15.5
+
+
+def test_run_checks_the_strain_range_at_the_settle_and_each_cycle(tmp_path, monkeypatch):
+    # the wiring: the real check runs on each body's current F at the settled state and at each
+    # cycle's end; here every muscle point is then declared outside its band to see the reports
+    import seatfem.study.strain_watch as watch_module
+
+    real, seen = watch_module.check_strain_range, []
+
+    def every_muscle_point_unstable(material, F, where=""):
+        assert np.all(np.isfinite(F)) and F.shape[-2:] == (3, 3)
+        seen.append(real(material, F).shape)
+        return np.full(F.shape[:-2], "Polynomial" in material.name)
+
+    monkeypatch.setattr(watch_module, "check_strain_range", every_muscle_point_unstable)
+    with pytest.warns(DruckerWarning) as caught:
+        result = run_case(out_dir=tmp_path, **CASE)
+    assert len(seen) == 2 * (1 + CASE["cycles"])          # 2 bodies, the settle and 2 cycles
+    assert [str(w.message).split(" at t = ")[1].split(" s")[0] for w in caught] == ["15", "15.02"]
+    records = result.summary["warnings"]
+    assert [(r["body"], r["step"], r["checks_failed"]) for r in records] == [
+        ("muscle", "settle", 1), ("muscle", "vibration", 2)]
+    assert records[1]["last_time_s"] == pytest.approx(15.04)
+    assert json.loads((tmp_path / "summary.json").read_text())["warnings"] == records

@@ -48,6 +48,8 @@ class Checkpoint:
         Wall time spent so far, s (settle and chunks, over all sessions of the run).
     step_sizes : dict
         ``{"min_s", "max_s", "increments"}`` of the vibration so far.
+    warnings : list of dict
+        Drucker warnings so far (:class:`~seatfem.study.strain_watch.StrainRangeWatch`).
     format_version : int
     """
 
@@ -59,6 +61,7 @@ class Checkpoint:
     settle: dict
     wall_s: float
     step_sizes: dict = field(default_factory=dict)
+    warnings: list = field(default_factory=list)
     format_version: int = FORMAT_VERSION
 
 

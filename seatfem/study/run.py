@@ -3,15 +3,14 @@
 :func:`run_case` builds the seat model for one cushion and one frequency, settles it
 (quasi-static, :func:`~seatfem.study.settle.settle`) up to ``settle_time`` and then drives the
 cushion bottom through ``cycles`` periods of ``u_y = A sin 2πf(t − t_settle)`` with central
-differences (``"explicit"``) or HHT-α (``"implicit"``). The sensors are read
-``outputs_per_cycle`` times a cycle into ``history.csv``; frames of the fields go to
-``fields.pvd``; ``summary.json`` sums the run up (:mod:`seatfem.study.outputs`).
-
-The vibration runs as one :class:`~seatfem.analysis.Analysis` whose steps are fixed *chunks*
-of ``1/chunks_per_cycle`` of a period. Checkpoints are taken at chunk ends (every cycle, and
-whenever ``checkpoint_wall_s`` of wall time have passed), so ``resume=True`` repeats exactly the
-calls an uninterrupted run makes and ends with the same numbers
-(:mod:`seatfem.study.checkpoint`).
+differences (``"explicit"``), HHT-α (``"implicit"``) or whichever of the two
+:func:`~seatfem.study.fidelity.choose_fidelity` picks (``"auto"``, see
+:mod:`seatfem.study.run_inputs`). The sensors are read ``outputs_per_cycle`` times a cycle into
+``history.csv``; frames of the fields go to ``fields.pvd``; ``summary.json`` sums the run up
+(:mod:`seatfem.study.outputs`), with the fidelity chosen and the Drucker warnings
+(:mod:`seatfem.study.strain_watch`). The cycles themselves run in
+:class:`~seatfem.study.vibration.Vibration`, in chunks that make ``resume=True`` end with the
+same numbers as an uninterrupted run (:mod:`seatfem.study.checkpoint`).
 """
 
 from __future__ import annotations
@@ -21,27 +20,23 @@ import signal
 import threading
 import time as clock
 from contextlib import contextmanager
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
-from seatfem.analysis import Analysis, Step
 from seatfem.errors import InputError, check_range
-from seatfem.integrators.central_difference import CentralDifference
-from seatfem.integrators.energy import EnergyBalance
-from seatfem.integrators.newmark import HHT
 from seatfem.integrators.solution import SolutionState
-from seatfem.integrators.step_control import StepControl
 from seatfem.scene import PaperScene
 from seatfem.study.checkpoint import Checkpoint, load_checkpoint, save_checkpoint
 from seatfem.study.cushions import Cushion
-from seatfem.study.outputs import (FrameWriter, atomic_write_text, history_csv, history_row,
-                                   remove_temporaries, write_summary)
-from seatfem.study.run_inputs import Sampling, prepare_inputs
+from seatfem.study.outputs import FrameWriter, history_row, remove_temporaries, write_summary
+from seatfem.study.run_inputs import Options, Sampling, prepare_inputs, sampling_of
 from seatfem.study.run_summary import run_summary
 from seatfem.study.seat_model import build_seat_model
 from seatfem.study.sensors import SeatSensors
 from seatfem.study.settle import settle
+from seatfem.study.strain_watch import StrainRangeWatch
+from seatfem.study.vibration import Vibration, drive_start, seat_field_frame
 
 
 @dataclass
@@ -54,15 +49,6 @@ class RunResult:
     rows: list
     final: SolutionState
     resumed: bool = False
-
-
-def _integrator(name: str, period: float, sampling: Sampling):
-    """Central differences (stable step × 0.9), or HHT-α (α = −0.05) with increments of at
-    most one output interval."""
-    if name == "explicit":
-        return CentralDifference()
-    interval = period / sampling.outputs_per_cycle
-    return HHT(step_control=StepControl(initial=interval, maximum=interval))
 
 
 @contextmanager
@@ -101,8 +87,10 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
              frequency_hz: float = 20.0, cycles: int = 2, settle_time: float | None = None,
              mesh_size: float | None = None, integrator: str = "explicit",
              out_dir: str | Path = "run", quick: bool = False, resume: bool = False,
-             progress: bool = True, *, sampling: Sampling | None = None,
-             checkpoint_wall_s: float = 60.0,
+             progress: bool = True, *, increments_per_cycle: int | None = None,
+             element: str = "quad", penalty_scale: float = 10.0, prony: bool = True,
+             moduli: str = "long-term", accuracy_target: float = 0.02,
+             sampling: Sampling | None = None, checkpoint_wall_s: float = 60.0,
              on_output: Callable[[dict], None] | None = None) -> RunResult:
     """Run one case of the study and write its outputs to ``out_dir``.
 
@@ -119,9 +107,11 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
     settle_time : float, optional
         End of the settle (and start of the drive), s; default ``scene.settle_time_s``.
     mesh_size : float, optional
-        Far-field element size, m; default ``scene.mesh_size_m`` (0.03 when ``quick``).
-    integrator : {"explicit", "implicit"}
-        Central differences or HHT-α for the vibration.
+        Far-field element size, m; default: the chooser's (``"auto"``), else
+        ``scene.mesh_size_m`` (0.03 when ``quick``).
+    integrator : {"explicit", "implicit", "auto"}
+        Central differences, HHT-α, or the choice of
+        :func:`~seatfem.study.fidelity.choose_fidelity` for ``accuracy_target``.
     out_dir : str or Path
         Where ``history.csv``, ``summary.json``, ``fields.pvd``, ``fields/`` and
         ``checkpoint.pkl`` go (created).
@@ -132,8 +122,24 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
         fresh start when there is none).
     progress : bool
         Progress bars (simulated time, step size, ETA).
+    increments_per_cycle : int, optional
+        Implicit only: HHT increments per period (default: the chooser's with ``"auto"``, else
+        one per output). Every output falls on an increment's end: more increments than
+        outputs are rounded up to a multiple of them, fewer make one output per increment
+        (:func:`~seatfem.study.run_inputs.implicit_sampling`).
+    element : {"quad", "tri"}
+        Quad4R on a quadrilateral mesh, or Tri3 on a triangular one.
+    penalty_scale : float
+        Contact penalty ε = scale · M/h (> 0).
+    prony : bool
+        Prony series on cushion and muscle.
+    moduli : {"long-term", "instantaneous"}
+        How the materials read their constants when a Prony series is attached.
+    accuracy_target : float
+        Relative error on the pressure at B that ``"auto"`` aims at, in (0, 1).
     sampling : Sampling, optional
-        Outputs, frames and chunks per cycle (default :meth:`Sampling.for_mode`).
+        Outputs, frames and chunks per cycle (default :meth:`Sampling.for_mode`; an implicit
+        run may lower them to its increments, see above).
     checkpoint_wall_s : float
         Wall time after which a chunk end also writes a checkpoint, s (each cycle's end does).
     on_output : callable, optional
@@ -143,6 +149,8 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
     Returns
     -------
     RunResult
+        Its summary has ``summary["fidelity"]`` (what was requested and chosen, and why) and
+        ``summary["warnings"]`` (Drucker warnings, at most one per material and step).
 
     Raises
     ------
@@ -151,147 +159,55 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
     NumericalFailure
         The run failed (with time, step and element or node); the rows so far are written.
     """
-    sampling = Sampling.for_mode(quick) if sampling is None else sampling
     check_range("checkpoint_wall_s", checkpoint_wall_s, 0.0)
-    scene, inputs = prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time, mesh_size,
-                                   integrator, quick, sampling)
+    options = Options(integrator, increments_per_cycle, element, penalty_scale, prony, moduli,
+                      accuracy_target)
+    scene, inputs, fidelity = prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time,
+                                             mesh_size, options, quick, sampling)
+    sampling = sampling_of(inputs)
     out = _open_directory(out_dir)
     started = clock.perf_counter()
     checkpoint = load_checkpoint(out, inputs) if resume else None
     with _signal_handlers_kept():
         seat = build_seat_model(scene, inputs["cushion"], frequency_hz=inputs["frequency_hz"],
-                                mesh_size=inputs["mesh_size_m"])
+                                mesh_size=inputs["mesh_size_m"], element=options.element,
+                                penalty_scale=options.penalty_scale, prony=options.prony,
+                                moduli=options.moduli)
     sensors = SeatSensors(seat)
     if checkpoint is not None and checkpoint.solution.q.shape != (seat.model.n_dof,):
         raise InputError(f"--resume: the checkpoint has {checkpoint.solution.q.shape[0]} dofs, "
                          f"this mesh {seat.model.n_dof} (rerun without --resume)")
+    resumed = checkpoint is not None
     if checkpoint is None:
-        settled = settle(seat, quiet=not progress)
-        solution = settled.solution
-        rows = [history_row("settle", solution, sensors.read(
-            solution.q, solution.system_state, qddot=solution.qddot, time=solution.time))]
-        frames = FrameWriter(out)
-        frames.add(_frame(seat, solution, "settled"))
-        settle_info = {"method": settled.method, "wall_s": settled.wall_s,
-                       "increments": settled.increments, "iterations": settled.iterations,
-                       "lowering_depth_m": settled.lowering_depth_m}
-        checkpoint = Checkpoint(inputs, drive_start(seat.model, solution), rows, frames.frames, 0,
-                                settle_info,
-                                clock.perf_counter() - started,
-                                {"min_s": math.inf, "max_s": 0.0, "increments": 0})
-        save_checkpoint(out, checkpoint)
-        resumed = False
-    else:
-        resumed = True
-    runner = _Vibration(seat, sensors, checkpoint, out, sampling, inputs, checkpoint_wall_s,
-                        on_output)
+        checkpoint = _settled_checkpoint(seat, sensors, inputs, out, progress, started)
+    runner = Vibration(seat, sensors, checkpoint, out, sampling, inputs, checkpoint_wall_s,
+                       on_output)
     try:
         final = runner.run(progress)
     finally:
         runner.write_outputs()
     summary = run_summary(seat, runner.checkpoint, runner.rows, inputs, runner.wall_s())
+    summary["fidelity"] = fidelity
+    summary["warnings"] = runner.checkpoint.warnings
     write_summary(out / "summary.json", summary)
     return RunResult(out, summary, runner.rows, final, resumed)
 
 
-def drive_start(model, settled: SolutionState) -> SolutionState:
-    """The vibration's first state: the settled one with the prescribed dofs already moving at
-    the drive's velocity ``v_p = 2πf·A`` (the harmonic base motion starts with a velocity jump).
-
-    The energy balance restarts here with ``E_kin(0) = ½ q̇·M q̇``, the kinetic energy of the
-    cushion-bottom nodes that the jump gives. Left at rest, the first increment would set those
-    velocities without any work in the balance (the reaction work sees only the smooth part of
-    the motion) and the balance would be off by that energy for the rest of the run.
-    """
-    bc = model.prescribed(settled.time)
-    qdot = settled.qdot.copy()
-    qdot[bc.dofs] = bc.v
-    kinetic = 0.5 * float(qdot @ (model.mass() * qdot))
-    return replace(settled, qdot=qdot, energy=EnergyBalance.start(kinetic))
-
-
-def _frame(seat, solution, label: str):
-    from seatfem.viz.frame import seat_frame
-    return seat_frame(seat, solution, title=f"{seat.cushion.label}, {label}")
-
-
-class _Vibration:
-    """The vibration part of a run: chunked steps, the output hook, the checkpoints."""
-
-    def __init__(self, seat, sensors, checkpoint, out, sampling, inputs, checkpoint_wall_s,
-                 on_output):
-        self.seat, self.sensors, self.checkpoint, self.out = seat, sensors, checkpoint, out
-        self.sampling, self.inputs, self.on_output = sampling, inputs, on_output
-        self.checkpoint_wall_s = checkpoint_wall_s
-        self.started = clock.perf_counter()
-        self.wall_before = checkpoint.wall_s          # spent before this object took over
-        self.rows = list(checkpoint.rows)
-        self.frames = FrameWriter(out, checkpoint.frames)
-        self.chunks_done = checkpoint.chunks_done
-        self.step_sizes = dict(checkpoint.step_sizes)
-        self.last_checkpoint = clock.perf_counter()
-        period = 1.0 / inputs["frequency_hz"]
-        self.chunk = period / sampling.chunks_per_cycle
-        self.interval = period / sampling.outputs_per_cycle
-        self.n_chunks = inputs["cycles"] * sampling.chunks_per_cycle
-        self.t0 = inputs["settle_time_s"]
-        self.integrator = _integrator(inputs["integrator"], period, sampling)
-
-    def _steps(self) -> list[Step]:
-        per_cycle = self.sampling.chunks_per_cycle
-        return [Step(f"cycle {k // per_cycle + 1} ({k % per_cycle + 1}/{per_cycle})",
-                     self.chunk, self.integrator, output_interval=self.interval)
-                for k in range(self.chunks_done, self.n_chunks)]
-
-    def chunk_end(self, k: int) -> float:
-        """End time of chunk ``k`` (1-based), s."""
-        return self.t0 + k * self.chunk
-
-    def run(self, progress: bool) -> SolutionState:
-        steps = self._steps()
-        if not steps:
-            return self.checkpoint.solution
-        analysis = Analysis(self.seat.model, steps, on_output=self.record, quiet=not progress)
-        return analysis.run(start=self.checkpoint.solution).final
-
-    def record(self, step: Step, solution: SolutionState) -> None:
-        """The Analysis's output hook: one history row, a frame now and then, and at a chunk's
-        end maybe a checkpoint. The call at a step's start repeats the last row and is skipped."""
-        if solution.time <= self.rows[-1]["time_s"] + 1e-12 * self.chunk:
-            return
-        reading = self.sensors.read(solution.q, solution.system_state, qddot=solution.qddot,
-                                    time=solution.time)
-        self.rows.append(history_row("vibration", solution, reading))
-        sizes = self.step_sizes
-        sizes["increments"] = solution.increment - self.rows[0]["increment"]
-        chunk_end = solution.time >= self.chunk_end(self.chunks_done + 1) - 1e-9 * self.chunk
-        if not chunk_end:          # a chunk's last increment is cut to land on its end
-            sizes["min_s"] = min(sizes["min_s"], solution.time_step)
-            sizes["max_s"] = max(sizes["max_s"], solution.time_step)
-        n_vibration = len(self.rows) - 1
-        if n_vibration % (self.sampling.outputs_per_cycle // self.sampling.frames_per_cycle) == 0:
-            self.frames.add(_frame(self.seat, solution, f"t = {solution.time:.4f} s"))
-        if chunk_end:
-            self.chunks_done += 1
-            wall = clock.perf_counter() - self.last_checkpoint
-            if (self.chunks_done % self.sampling.chunks_per_cycle == 0
-                    or self.chunks_done == self.n_chunks or wall >= self.checkpoint_wall_s):
-                self.save(solution)
-        if self.on_output is not None:
-            self.on_output(self.rows[-1])
-
-    def wall_s(self) -> float:
-        return self.wall_before + clock.perf_counter() - self.started
-
-    def save(self, solution: SolutionState) -> None:
-        self.checkpoint = Checkpoint(self.inputs, solution, list(self.rows),
-                                     list(self.frames.frames), self.chunks_done,
-                                     self.checkpoint.settle, self.wall_s(), dict(self.step_sizes))
-        save_checkpoint(self.out, self.checkpoint)
-        self.last_checkpoint = clock.perf_counter()
-        self.write_outputs()
-
-    def write_outputs(self) -> None:
-        """``history.csv`` (every row so far) and ``fields.pvd``, atomically."""
-        atomic_write_text(self.out / "history.csv", history_csv(self.rows))
-        self.frames.write_collection()
+def _settled_checkpoint(seat, sensors, inputs, out, progress, started) -> Checkpoint:
+    """Settle, record the settled row and frame, check the strain range, save checkpoint 0."""
+    settled = settle(seat, quiet=not progress)
+    solution = settled.solution
+    rows = [history_row("settle", solution, sensors.read(
+        solution.q, solution.system_state, qddot=solution.qddot, time=solution.time))]
+    frames = FrameWriter(out)
+    frames.add(seat_field_frame(seat, solution, "settled"))
+    watch = StrainRangeWatch(seat)
+    watch.check(solution.q, "settle", solution.time)
+    settle_info = {"method": settled.method, "wall_s": settled.wall_s,
+                   "increments": settled.increments, "iterations": settled.iterations,
+                   "lowering_depth_m": settled.lowering_depth_m}
+    checkpoint = Checkpoint(inputs, drive_start(seat.model, solution), rows, frames.frames, 0,
+                            settle_info, clock.perf_counter() - started,
+                            {"min_s": math.inf, "max_s": 0.0, "increments": 0}, watch.records)
+    save_checkpoint(out, checkpoint)
+    return checkpoint

@@ -19,6 +19,8 @@ PACKAGES = ("seatfem", "numpy", "scipy", "gmsh", "meshio", "tqdm")
 
 MODULI_NOTE = ("hyperelastic and elastic constants are LONG-TERM moduli when a Prony series is "
                "attached; instantaneous = long-term / (1 - sum g)")
+INSTANTANEOUS_NOTE = ("hyperelastic and elastic constants are INSTANTANEOUS moduli when a Prony "
+                      "series is attached; long-term = instantaneous * (1 - sum g)")
 
 
 def package_versions() -> dict[str, str]:
@@ -65,7 +67,9 @@ def run_summary(seat, checkpoint, rows: list[dict], inputs: dict, wall_s: float)
     return {
         "inputs": {k: v for k, v in inputs.items() if k != "scene"},
         "scene": inputs["scene"],
-        "moduli": {"convention": "long-term", "note": MODULI_NOTE},
+        "moduli": {"convention": inputs.get("moduli", "long-term"),
+                   "note": INSTANTANEOUS_NOTE if inputs.get("moduli") == "instantaneous"
+                   else MODULI_NOTE},
         "mesh": mesh_statistics(seat),
         "body_mass_kg": seat.body_mass_kg,
         "weight_N": seat.weight_N,
