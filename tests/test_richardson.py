@@ -44,10 +44,11 @@ def test_the_sizes_may_come_in_any_order():
     assert a == b
 
 
-def test_oscillatory_values_keep_the_finest_with_the_spread():
-    r = richardson((0.01, 0.02, 0.04), (1.00, 1.05, 0.97))
+def test_oscillatory_values_keep_the_finest_with_the_fine_difference():
+    r = richardson((0.01, 0.02, 0.04), (1.00, 1.04, 0.90))
     assert r.behaviour == "oscillatory" and math.isnan(r.order)
-    assert r.extrapolated == 1.00 and r.uncertainty == pytest.approx(0.05)
+    assert r.extrapolated == 1.00
+    assert r.uncertainty == pytest.approx(1.25 * 0.04) and r.spread == pytest.approx(0.10)
 
 
 def test_differences_that_do_not_shrink_are_not_extrapolated():
@@ -56,7 +57,8 @@ def test_differences_that_do_not_shrink_are_not_extrapolated():
     values = [2.0, 1.8, 1.7]                  # |ε21| > |ε32|
     r = richardson(sizes, values)
     assert r.behaviour == "not converging" and r.order < 0
-    assert r.extrapolated == 2.0 and r.uncertainty == pytest.approx(0.15)
+    assert r.extrapolated == 2.0 and r.uncertainty == pytest.approx(1.25 * 0.1)
+    assert r.spread == pytest.approx(0.15)
 
 
 def test_constant_values_are_exact():

@@ -20,7 +20,9 @@ index* of the fine value (Roache; Celik et al. 2008, J. Fluids Eng. 130, 078001)
 
 When the differences change sign (oscillatory), or do not shrink fast enough for a positive
 order (``p ≤ 0``: not yet in the asymptotic range), there is no extrapolation: the finest value
-is kept and its uncertainty is the largest relative spread of the three values.
+is kept and its uncertainty is the fine pair's difference with the same safety factor,
+``F_s |ε21/φ1|``; the relative spread of all three values is kept beside it (``spread``), as
+the coarsest value of a non-asymptotic sequence may be far off.
 
 >>> r = richardson((0.01, 0.02, 0.04), (1.0 + 0.01**2, 1.0 + 0.02**2, 1.0 + 0.04**2))
 >>> round(r.order, 6), round(r.extrapolated, 9), r.behaviour
@@ -55,9 +57,11 @@ class Richardson:
     extrapolated : float
         ``φ0`` (the finest value when there is no extrapolation).
     uncertainty : float
-        Relative uncertainty of ``extrapolated``: the GCI of the fine value, or the relative
-        spread of the three values when there is no extrapolation.
+        Relative uncertainty of ``extrapolated``: the GCI of the fine value, or
+        ``F_s |ε21/φ1|`` when there is no extrapolation.
     behaviour : {"monotone", "oscillatory", "not converging", "constant"}
+    spread : float
+        ``max |φ_i − φ1| / |φ1|``.
     """
 
     sizes: tuple[float, float, float]
@@ -66,6 +70,7 @@ class Richardson:
     extrapolated: float
     uncertainty: float
     behaviour: str
+    spread: float = 0.0
 
     def relative_error(self, value: float) -> float:
         """``|value − φ0| / |φ0|``."""
@@ -74,7 +79,7 @@ class Richardson:
     def as_dict(self) -> dict:
         return {"sizes": list(self.sizes), "values": list(self.values), "order": self.order,
                 "extrapolated": self.extrapolated, "uncertainty": self.uncertainty,
-                "behaviour": self.behaviour}
+                "behaviour": self.behaviour, "spread": self.spread}
 
 
 def _ratio(p: float, h1: float, h2: float, h3: float) -> float:
@@ -127,12 +132,11 @@ def richardson(sizes, values, safety: float = SAFETY_FACTOR) -> Richardson:
     spread = max(abs(f - f1) for f in values) / abs(f1)
     if f1 == f2 == f3:
         return Richardson(sizes, values, math.nan, f1, 0.0, "constant")
-    p = observed_order(sizes, values)
-    if math.isnan(p):
-        return Richardson(sizes, values, p, f1, spread, "oscillatory")
-    if p <= 0.0:
-        return Richardson(sizes, values, p, f1, spread, "not converging")
     e21 = f2 - f1
+    p = observed_order(sizes, values)
+    if math.isnan(p) or p <= 0.0:
+        behaviour = "oscillatory" if math.isnan(p) else "not converging"
+        return Richardson(sizes, values, p, f1, safety * abs(e21 / f1), behaviour, spread)
     extrapolated = f1 - e21 * h1 ** p / (h2 ** p - h1 ** p)
     gci = safety * abs(e21 / f1) / ((h2 / h1) ** p - 1.0)
-    return Richardson(sizes, values, p, extrapolated, gci, "monotone")
+    return Richardson(sizes, values, p, extrapolated, gci, "monotone", spread)
