@@ -5,6 +5,7 @@ paths use a stand-in for ``run_case`` on a thread pool.
 """
 
 import json
+import os
 import shutil
 from concurrent.futures import Executor, ThreadPoolExecutor
 from types import SimpleNamespace
@@ -12,6 +13,7 @@ from types import SimpleNamespace
 import pytest
 
 import seatfem.study.sweep as sweep
+from seatfem.study import local_workers
 from seatfem.errors import InputError, NumericalFailure
 from seatfem.study.cushions import Cushion
 from seatfem.study.study_files import finished_summary
@@ -89,7 +91,8 @@ def test_a_rerun_skips_every_finished_case_and_gives_the_same_table(quick_study)
 def test_other_inputs_are_not_a_finished_case(quick_study):
     case_dir = quick_study.out_dir / CASES[0].name
     assert finished_summary(case_dir, RunSettings(**QUICK).inputs(CASES[0])) is not None
-    assert finished_summary(case_dir, RunSettings(**(QUICK | {"cycles": 2})).inputs(CASES[0])) is None
+    other = RunSettings(**(QUICK | {"cycles": 2})).inputs(CASES[0])
+    assert finished_summary(case_dir, other) is None
 
 
 def test_a_case_with_a_checkpoint_and_no_summary_resumes(quick_study, tmp_path, monkeypatch):
@@ -164,3 +167,17 @@ def test_on_a_local_dask_cluster(tmp_path):
     assert result.outcomes[0].status == "finished", result.outcomes[0].error
     assert (tmp_path / case.name / "summary.json").exists()
     assert result.outcomes[0].summary["inputs"]["cushion"] == "elastic15000"
+
+
+def _thread_variables():
+    return {name: os.environ.get(name) for name in local_workers.THREAD_VARIABLES}
+
+
+def test_local_workers_start_with_one_blas_thread(monkeypatch):
+    for name in local_workers.THREAD_VARIABLES:
+        monkeypatch.delenv(name, raising=False)
+    with local_workers.default_executor(1) as pool:
+        with local_workers.single_threaded_workers():
+            future = pool.submit(_thread_variables)
+        assert set(future.result().values()) == {"1"}
+    assert all(name not in os.environ for name in local_workers.THREAD_VARIABLES)

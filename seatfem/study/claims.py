@@ -7,7 +7,8 @@ when a case it needs is missing or has no vibration.
 
 The numbers read from a summary:
 
-* the largest value of a sensor during the vibration, ``summary["peaks"]["vibration"][sensor]["max"]``;
+* the largest value of a sensor during the vibration,
+  ``summary["peaks"]["vibration"][sensor]["max"]``;
 * the amplitude of the pressure at B (half its peak-to-peak over the last 10 cycles) and its
   peak-to-peak, ``summary["pressure_B"]["amplitude_Pa" | "peak_to_peak_Pa"]``.
 
@@ -149,8 +150,8 @@ def mises_reduction_at_20hz(summaries: Summaries) -> ClaimCheck:
     low, high = _percent_band(30.0, 37.0)
     claim = ("At 20 Hz the largest von Mises stress in the muscle near the IT is 30–37 % lower "
              "with SAF 6060 than with the elastic cushions.")
-    criterion = (f"100 (1 − max σ_vM,SAF / max σ_vM,elastic) during the vibration at 20 Hz lies "
-                 f"in [{low:g}, {high:g}] % for both elastic cushions (the paper's range "
+    criterion = (f"100 (1 − max σ_vM,SAF / max σ_vM,elastic) during the vibration at 20 Hz "
+                 f"lies in [{low:g}, {high:g}] % for both elastic cushions (the paper's range "
                  f"± {PERCENT_MARGIN:g} points)")
     values, missing = _collect(summaries, (SAF, *ELASTIC), (20.0,),
                                lambda s: _vibration_peak(s, "mises_IT_Pa"))

@@ -80,6 +80,27 @@ def finished_summary(case_dir: str | Path, inputs: dict) -> dict | None:
     return summary
 
 
+def case_rows(cases, outcomes: dict) -> list[dict]:
+    """The ``"cases"`` of ``study.json``: one row per case (``outcomes``: case → its
+    :class:`~seatfem.study.sweep.CaseOutcome`; a case without one is ``"pending"``)."""
+    rows = []
+    for case in cases:
+        o = outcomes.get(case)
+        rows.append({"name": case.name, "cushion": case.cushion.value,
+                     "frequency_hz": case.frequency_hz,
+                     "status": "pending" if o is None else o.status,
+                     "error": None if o is None else o.error, "dir": case.name,
+                     "wall_s": None if o is None else o.wall_s})
+    return rows
+
+
+def claim_summaries(outcomes) -> dict[tuple[str, float], dict]:
+    """``{(cushion_value, frequency_hz): summary}`` of the outcomes that have a summary: what
+    :func:`~seatfem.study.claims.check_claims` reads."""
+    return {(o.case.cushion.value, o.case.frequency_hz): o.summary
+            for o in outcomes if o.summary is not None}
+
+
 def study_markdown(inputs: dict, checks: list[ClaimCheck]) -> str:
     """``claims.md``: a title, the study's inputs in one line, the claims table."""
     settings = ", ".join(f"{k} = {v}" for k, v in inputs.items())

@@ -22,13 +22,9 @@ done and the ETA. The claims table compares the summaries with the paper
 
 from __future__ import annotations
 
-import multiprocessing
-import os
-import signal
 import sys
 import time as clock
-from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
-from contextlib import contextmanager
+from concurrent.futures import Executor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -36,10 +32,12 @@ from seatfem.errors import InputError, check_range
 from seatfem.study.checkpoint import CHECKPOINT_NAME, load_checkpoint
 from seatfem.study.claims import ClaimCheck, case_name, check_claims
 from seatfem.study.cushions import Cushion
+from seatfem.study.local_workers import (DEFAULT_WORKERS, default_executor, interrupt_workers,
+                                         single_threaded_workers)
 from seatfem.study.run import run_case
 from seatfem.study.run_inputs import Options, Sampling, prepare_inputs
-from seatfem.study.study_files import (finished_summary, open_study_dir, read_summary,
-                                       write_study_files)
+from seatfem.study.study_files import (case_rows, claim_summaries, finished_summary,
+                                       open_study_dir, read_summary, write_study_files)
 
 #: The study's frequencies, Hz: the paper's five and the 30 Hz its abstract names.
 STUDY_FREQUENCIES_HZ = (0.1, 1.0, 10.0, 20.0, 30.0, 50.0)
@@ -47,11 +45,6 @@ STUDY_FREQUENCIES_HZ = (0.1, 1.0, 10.0, 20.0, 30.0, 50.0)
 FIGURES_STUDY_DIR = Path("runs") / "study"
 #: Cycles per case: the paper's 50, or 2 when ``quick``.
 STUDY_CYCLES, QUICK_CYCLES = 50, 2
-#: Local worker processes when neither ``executor`` nor ``workers`` is given.
-DEFAULT_WORKERS = 2
-#: Environment variables that keep each worker's BLAS and OpenMP to one thread (the workers
-#: are the parallelism; threads on top of them only compete for the same cores).
-THREAD_VARIABLES = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
 
 @dataclass(frozen=True)
@@ -155,33 +148,11 @@ def run_one_case(case: Case, settings: RunSettings, case_dir: str | Path,
             resume = False                   # other inputs or unreadable: start over
     try:
         result = run_case(**settings.run_kwargs(case), out_dir=case_dir, resume=resume)
-    except Exception as exc:                 # noqa: BLE001 — a failed case must not stop the study
+    except Exception as exc:                 # noqa: BLE001 — one failed case must not stop others
         return CaseOutcome(case, "failed", None, one_line(exc), clock.perf_counter() - started)
     summary = read_summary(case_dir)         # as it reads back, like a skipped case's
     return CaseOutcome(case, "finished", result.summary if summary is None else summary, None,
                        clock.perf_counter() - started, result.resumed)
-
-
-def default_executor(workers: int = DEFAULT_WORKERS) -> ProcessPoolExecutor:
-    """``workers`` local processes, started fresh (``spawn``: no copy of this process's gmsh or
-    BLAS state). Submit inside :func:`single_threaded_workers` so that they start with one BLAS
-    thread each."""
-    check_range("workers", workers, 1)
-    return ProcessPoolExecutor(max_workers=int(workers),
-                               mp_context=multiprocessing.get_context("spawn"))
-
-
-@contextmanager
-def single_threaded_workers():
-    """Set :data:`THREAD_VARIABLES` to 1 (where unset) while the block runs, so that worker
-    processes started in it inherit them; restored afterwards."""
-    unset = [name for name in THREAD_VARIABLES if name not in os.environ]
-    os.environ.update({name: "1" for name in unset})
-    try:
-        yield
-    finally:
-        for name in unset:
-            os.environ.pop(name, None)
 
 
 def _duration(seconds: float) -> str:
@@ -320,40 +291,14 @@ class _Sweep:
             for future in futures:
                 future.cancel()
             if own:
-                _interrupt_workers(executor)
+                interrupt_workers(executor)
             self.write()
             raise
 
-    def summaries(self) -> dict:
-        return {(o.case.cushion.value, o.case.frequency_hz): o.summary
-                for o in self.outcomes.values() if o.summary is not None}
-
-    def rows(self) -> list[dict]:
-        rows = []
-        for case in self.cases:
-            o = self.outcomes.get(case)
-            rows.append({"name": case.name, "cushion": case.cushion.value,
-                         "frequency_hz": case.frequency_hz,
-                         "status": "pending" if o is None else o.status,
-                         "error": None if o is None else o.error, "dir": case.name,
-                         "wall_s": None if o is None else o.wall_s})
-        return rows
-
     def write(self) -> None:
-        write_study_files(self.out, self.inputs, self.rows(), check_claims(self.summaries()))
+        write_study_files(self.out, self.inputs, case_rows(self.cases, self.outcomes),
+                          check_claims(claim_summaries(self.outcomes.values())))
 
     def result(self) -> StudyResult:
         return StudyResult(self.out, [self.outcomes[c] for c in self.cases if c in self.outcomes],
-                           check_claims(self.summaries()))
-
-
-def _interrupt_workers(executor: ProcessPoolExecutor) -> None:
-    """Send SIGINT to our worker processes, so that each running case writes its rows and stops
-    at its last checkpoint (a terminal's Ctrl-C reaches them anyway; a SIGTERM to the study
-    does not). The pool keeps its processes in a private mapping; nothing happens without it."""
-    for process in list(getattr(executor, "_processes", {}).values()):
-        if process.is_alive():
-            try:
-                os.kill(process.pid, signal.SIGINT)
-            except OSError:
-                pass
+                           check_claims(claim_summaries(self.outcomes.values())))
