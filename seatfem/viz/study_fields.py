@@ -17,20 +17,18 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from matplotlib import colormaps
+from matplotlib.cm import ScalarMappable
 from matplotlib.collections import PolyCollection
 from matplotlib.colors import Normalize
-from matplotlib.cm import ScalarMappable
-from matplotlib import colormaps
 
 from seatfem.errors import InputError
 from seatfem.study.cushions import Cushion
 from seatfem.study.outputs import read_history
 from seatfem.viz.fields import ABOVE_COLOUR, BONE_COLOUR, COLOUR_MAP, IT_ZOOM_HALF_HEIGHT_M
 from seatfem.viz.settled_figures import MISES_PERCENTILE
-from seatfem.viz.study_figures import FigureResult, new_figure, place_caption, save
+from seatfem.viz.study_figures import KPA, FigureResult, new_figure, place_caption, save
 from seatfem.viz.study_runs import StudyRuns, fidelity_caption, missing_text
-
-KPA = 1e-3
 
 
 @dataclass
@@ -101,6 +99,8 @@ def peak_frame(case) -> tuple[VtuFrame, float]:
         raise InputError(f"case {case.name!r} is not allowed: it has no vibration cycle")
     t_peak = float(h["time_s"][last][np.argmax(h["pressure_B_Pa"][last])])
     frames = [(t, p) for t, p in frame_times(case.directory) if t >= end - period * (1 + 1e-9)]
+    if not frames:
+        raise InputError(f"case {case.name!r} is not allowed: no field frame in its last cycle")
     t, path = min(frames, key=lambda tp: abs(tp[0] - t_peak))
     return read_frame(path, t), t_peak
 
@@ -143,7 +143,7 @@ def mises_fields(study: StudyRuns, path: str | Path, frequency_hz: float = 20.0,
     norm = Normalize(0.0, KPA * top)
     cmap = colormaps[COLOUR_MAP].with_extremes(over=ABOVE_COLOUR)
     fig = new_figure(size_px)
-    axes = fig.subplots(2, len(cushions), height_ratios=(0.45, 1.0))
+    axes = fig.subplots(2, len(cushions), height_ratios=(0.36, 1.0))
     data: dict = {"range_kPa": (0.0, KPA * top)}
     for k, cushion in enumerate(cushions):
         whole, zoom = axes[0, k], axes[1, k]
