@@ -93,6 +93,9 @@ def test_other_inputs_are_not_a_finished_case(quick_study):
     assert finished_summary(case_dir, RunSettings(**QUICK).inputs(CASES[0])) is not None
     other = RunSettings(**(QUICK | {"cycles": 2})).inputs(CASES[0])
     assert finished_summary(case_dir, other) is None
+    auto = RunSettings(quick=True, cycles=1, integrator="auto").inputs(CASES[0])
+    assert auto["integrator_requested"] == "auto" and auto["integrator"] in ("explicit", "implicit")
+    assert finished_summary(case_dir, auto) is None
 
 
 def test_a_case_with_a_checkpoint_and_no_summary_resumes(quick_study, tmp_path, monkeypatch):
