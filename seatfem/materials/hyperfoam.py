@@ -19,7 +19,7 @@ import numpy as np
 
 from seatfem.errors import InputError, check_range
 from seatfem.materials.hyperelastic import Hyperelastic
-from seatfem.materials.kinematics import PAIRS, expm1_over
+from seatfem.materials.kinematics import PAIRS
 from seatfem.materials.principal import PrincipalResponse
 
 
@@ -63,23 +63,37 @@ class Hyperfoam(Hyperelastic):
 
     def principal_response(self, lam, log_lam, J, log_J, *, pairs=PAIRS, tangent=False):
         powers = [[np.exp(a * e) for e in log_lam] for a in self._alphas]        # λ_a^α
-        volume = [2.0 * m / a * np.exp(-a * b * log_J) for m, a, b in zip(self.mu, self.alpha, self.beta)]
-        pressure_like = sum(volume)
-        tau = tuple(sum(c * p[k] for c, p in zip(self._alpha_coef, powers)) - pressure_like
+        volume = [(2.0 * m / a) * np.exp((-a * b) * log_J)
+                  for m, a, b in zip(self.mu, self.alpha, self.beta)]
+        pressure_like = _total(volume)
+        tau = tuple(_total([c * p[k] for c, p in zip(self._alpha_coef, powers)]) - pressure_like
                     for k in range(3))
-        theta = []
-        for a, b in pairs:
-            delta = log_lam[a] - log_lam[b]
-            denominator = expm1_over(delta, 2.0) * (lam[b] * lam[b])
-            theta.append(sum(c * p[b] * expm1_over(delta, al)
-                             for c, p, al in zip(self._alpha_coef, powers, self._alphas)) / denominator)
+        theta = tuple(self._divided_difference(lam, log_lam, powers, a, b) for a, b in pairs)
         dtau = None
         if tangent:
-            vol = sum(v * a * b for v, a, b in zip(volume, self.alpha, self.beta))
-            diag = [sum(c * al * p[k] for c, p, al in zip(self._alpha_coef, powers, self._alphas))
+            vol = _total([v * a * b for v, a, b in zip(volume, self.alpha, self.beta)])
+            diag = [_total([(c * al) * p[k] for c, p, al in zip(self._alpha_coef, powers, self._alphas)])
                     for k in range(3)]
             dtau = tuple(tuple(diag[a] + vol if a == b else vol for b in range(3)) for a in range(3))
-        return PrincipalResponse(tau, tuple(theta), dtau)
+        return PrincipalResponse(tau, theta, dtau)
+
+    def _divided_difference(self, lam, log_lam, powers, a: int, b: int):
+        """``θ_ab = Σ_i c_i λ_b^α_i expm1(α_i Δ) / (λ_b² expm1(2Δ))``, ``Δ = e_a − e_b`` (the
+        1/Δ of both divided differences cancels); its limit ``Σ_i c_i λ^α_i α_i/2 / λ²`` where
+        ``Δ = 0``. ``c_i = Σ 2μ/α`` per unique exponent."""
+        delta = np.subtract(log_lam[a], log_lam[b])
+        zero = np.equal(delta, 0.0)
+        safe = np.add(delta, zero)                       # 1 where Δ = 0 (replaced below)
+        squared = np.multiply(lam[b], lam[b])
+        denominator = np.expm1(np.multiply(2.0, safe))
+        denominator *= squared
+        numerator = _total([(c * p[b]) * np.expm1(al * safe)
+                            for c, p, al in zip(self._alpha_coef, powers, self._alphas)])
+        theta = np.divide(numerator, denominator)
+        if zero.any():
+            limit = _total([(0.5 * c * al) * p[b] for c, p, al in zip(self._alpha_coef, powers, self._alphas)])
+            theta = np.where(zero, limit / squared, theta)
+        return theta
 
     def principal_energy(self, lam, log_lam, J, log_J):
         W = 0.0
@@ -87,3 +101,11 @@ class Hyperfoam(Hyperelastic):
             volumetric = np.expm1(-a * b * log_J) / b if b != 0.0 else -a * log_J
             W = W + 2.0 * m / a**2 * (sum(np.exp(a * e) for e in log_lam) - 3.0 + volumetric)
         return W
+
+
+def _total(terms: list):
+    """``terms[0] + terms[1] + …`` without the extra copy of ``sum`` (which starts from 0)."""
+    total = terms[0]
+    for term in terms[1:]:
+        total = total + term
+    return total

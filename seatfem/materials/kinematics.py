@@ -40,7 +40,8 @@ def is_plane_strain(F: np.ndarray) -> bool:
     ----------
     F : (..., 3, 3) array
     """
-    return not (F[..., 2, :2].any() or F[..., :2, 2].any()) and bool((F[..., 2, 2] == 1.0).all())
+    flat = F.reshape(F.shape[:-2] + (9,))      # F_xz = [2], (F_yz, F_zx, F_zy) = [5:8], F_zz = [8]
+    return not (flat[..., 5:8].any() or flat[..., 2].any()) and bool((flat[..., 8] == 1.0).all())
 
 
 def check_jacobian(J: np.ndarray) -> None:
@@ -71,9 +72,18 @@ def expm1_over(d: np.ndarray, p: float) -> np.ndarray:
     >>> float(expm1_over(np.array(0.0), 2.0)), round(float(expm1_over(np.array(1e-12), 2.0)), 9)
     (2.0, 2.0)
     """
-    zero = d == 0.0
-    safe = np.where(zero, 1.0, d)
-    return np.where(zero, p, np.expm1(p * safe) / safe)
+    zero = np.equal(d, 0.0)
+    safe = np.add(d, zero)                           # 1 where d = 0, so nothing divides by 0
+    out = np.expm1(np.multiply(p, safe))
+    out /= safe
+    return np.where(zero, p, out) if zero.any() else out
+
+
+def _norm(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """``√(x² + y²)`` in three whole-array operations (``np.hypot`` is several times slower)."""
+    out = np.multiply(x, x, out=np.empty(np.shape(x)))
+    out += y * y
+    return np.sqrt(out, out=out)
 
 
 class PlaneStrainKinematics:
@@ -97,17 +107,23 @@ class PlaneStrainKinematics:
     def __init__(self, F: np.ndarray):
         a, b, c, d = F[..., 0, 0], F[..., 0, 1], F[..., 1, 0], F[..., 1, 1]
         self.a, self.b, self.c, self.d = a, b, c, d
-        self.E, self.H = 0.5 * (a + d), 0.5 * (c - b)
-        self.K, self.G = 0.5 * (a - d), 0.5 * (c + b)
-        self.Q = np.sqrt(self.E * self.E + self.H * self.H)
-        self.R = np.sqrt(self.K * self.K + self.G * self.G)
-        self.J = a * d - b * c
-        check_jacobian(self.J)
+        # every line is a few whole-array operations: the stress call's hot path
+        E, H, K, G = (np.empty(F.shape[:-2]) for _ in range(4))   # arrays even for one F
+        for x, (first, op, second) in zip((E, H, K, G), ((a, np.add, d), (c, np.subtract, b),
+                                                         (a, np.subtract, d), (c, np.add, b))):
+            op(first, second, out=x)
+            x *= 0.5
+        self.E, self.H, self.K, self.G = E, H, K, G
+        self.Q, self.R = _norm(E, H), _norm(K, G)
+        J = np.multiply(a, d)
+        J -= b * c
+        self.J = J
+        check_jacobian(J)
         lam1 = self.Q + self.R
-        self.log_J = np.log(self.J)
+        self.log_J = np.log(J)
         e1 = np.log(lam1)
-        self.lam = (lam1, self.J / lam1, 1.0)
-        self.log_lam = (e1, self.log_J - e1, 0.0)
+        self.lam = (lam1, np.divide(J, lam1), 1.0)
+        self.log_lam = (e1, np.subtract(self.log_J, e1), 0.0)
 
     def directions(self):
         """Return ``(c1, s1, c2, s2)``: cosines and sines of the reflection and rotation angles.

@@ -31,24 +31,9 @@ from seatfem.errors import InputError, check_range
 from seatfem.materials.base import Material
 from seatfem.materials.blocks import blockwise, fill
 from seatfem.materials.hyperelastic import Hyperelastic, kinematics, stress_from_response, tangent_from_response
-from seatfem.materials.principal import PrincipalResponse, dilatational_modulus
-
-
-#: Voigt order of the symmetric tensors kept in the state
-VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
-
-
-def to_voigt(S: np.ndarray) -> np.ndarray:
-    """Symmetric (..., 3, 3) → (..., 6) in the order xx, yy, zz, yz, xz, xy."""
-    return np.stack([S[..., i, j] for i, j in VOIGT], axis=-1)
-
-
-def from_voigt(v: np.ndarray) -> np.ndarray:
-    """(..., 6) → symmetric (..., 3, 3)."""
-    S = np.empty(v.shape[:-1] + (3, 3))
-    for k, (i, j) in enumerate(VOIGT):
-        S[..., i, j] = S[..., j, i] = v[..., k]
-    return S
+from seatfem.materials.principal import dilatational_modulus
+from seatfem.materials.pull_back import (from_voigt, general_pull_back, plane_pull_back,
+                                         push_forward)
 
 
 @dataclass(frozen=True)
@@ -68,71 +53,6 @@ class ViscoelasticState:
     instantaneous: np.ndarray
     volumetric: np.ndarray | None
     arms: tuple
-
-
-def _zeros(shape, out):
-    if out is None:
-        return np.zeros(shape)
-    out.fill(0.0)
-    return out
-
-
-def _plane_pull_back(kin, r: PrincipalResponse, split: bool, out=(None, None)):
-    """Closed-form ``S₀ = F⁻¹ P₀`` (and ``S₀^vol``) for plane strain, in Voigt order, (n, 6).
-
-    With ``P₀ = D_P F + α [[E, −H], [H, E]]`` (see :mod:`~seatfem.materials.principal`):
-    ``S₀ = D_P I + (α/J) adj(F) [[E, −H], [H, E]]``.
-    """
-    a, b, c, d, E, H, J = kin.a, kin.b, kin.c, kin.d, kin.E, kin.H, kin.J
-    lam1, lam2, _ = kin.lam
-    tau1, tau2, tau3 = r.tau
-    DP = (r.theta[0] * (lam1 + lam2) * lam2 - tau2) / J
-    w = (0.5 * (tau1 / lam1 + tau2 / lam2) / kin.Q - DP) / J
-    cross = a * b + c * d
-    S0 = _zeros(np.shape(J) + (6,), out[0])
-    S0[..., 0] = DP + w * (d * E - b * H)
-    S0[..., 1] = DP + w * (a * E + c * H)
-    S0[..., 2] = tau3
-    S0[..., 5] = -0.5 * w * cross
-    if not split:
-        return S0, None
-    mean = (tau1 + tau2 + tau3) * (1.0 / 3.0)
-    m = mean / (J * J)
-    S_vol = _zeros(S0.shape, out[1])
-    S_vol[..., 0] = m * (d * d + b * b)
-    S_vol[..., 1] = m * (a * a + c * c)
-    S_vol[..., 2] = mean
-    S_vol[..., 5] = -m * cross
-    return S0, S_vol
-
-
-def _general_pull_back(kin, P: np.ndarray, r: PrincipalResponse, split: bool):
-    """``S₀ = F⁻¹ P₀`` and ``S₀^vol = τ_m C⁻¹`` for general kinematics, Voigt order (..., 6)."""
-    Finv = np.linalg.inv(kin.F)
-    S0 = to_voigt(Finv @ P)
-    if not split:
-        return S0, None
-    mean = (r.tau[0] + r.tau[1] + r.tau[2]) / 3.0
-    return S0, to_voigt(mean[..., None, None] * (Finv @ np.swapaxes(Finv, -1, -2)))
-
-
-def _push_forward(kin, S: np.ndarray, out=None) -> np.ndarray:
-    """``P = F S`` for S in Voigt order (..., 6); closed form for plane strain. Returns (..., 3, 3)
-    (written into ``out`` if given)."""
-    if not kin.plane:
-        P = kin.F @ from_voigt(S)
-        if out is not None:
-            out[...] = P
-        return P if out is None else out
-    a, b, c, d = kin.a, kin.b, kin.c, kin.d
-    xx, yy, zz, xy = S[..., 0], S[..., 1], S[..., 2], S[..., 5]
-    P = _zeros(np.shape(kin.J) + (3, 3), out)
-    P[..., 0, 0] = a * xx + b * xy
-    P[..., 0, 1] = a * xy + b * yy
-    P[..., 1, 0] = c * xx + d * xy
-    P[..., 1, 1] = c * xy + d * yy
-    P[..., 2, 2] = zz
-    return P
 
 
 class Viscoelastic(Material):
@@ -170,6 +90,7 @@ class Viscoelastic(Material):
         if moduli not in ("long-term", "instantaneous"):
             raise InputError(f"moduli = {moduli!r} is not allowed: must be 'long-term' or 'instantaneous'")
         self.base, self.g, self.tau, self.k, self.moduli = base, g, tau, k, moduli
+        self._last_factors = None                # (dt, (a_i, γ_i)) of the latest increment
         self._g, self._k = [float(x) for x in g], [float(x) for x in k]
         self._sum_g, self._sum_k = float(g.sum()), float(k.sum())
         self._merged = bool(np.array_equal(g, k))
@@ -208,12 +129,18 @@ class Viscoelastic(Material):
                                  tuple(np.zeros(shape + (6,)) for _ in self.g))
 
     def _arm_factors(self, dt: float):
-        """``(a_i, γ_i)`` for the increment dt (γ → 1 as dt → 0), as Python floats."""
+        """``(a_i, γ_i)`` for the increment dt (γ → 1 as dt → 0), as Python floats; the last
+        increment's are kept, since a call evaluates them once per block of points."""
+        if self._last_factors is not None and self._last_factors[0] == dt:
+            return self._last_factors[1]
         dt = check_range("dt", dt, 0.0)
         if dt == 0.0:
-            return [1.0] * len(self.g), [1.0] * len(self.g)
-        x = dt / self.tau
-        return [float(v) for v in np.exp(-x)], [float(v) for v in -np.expm1(-x) / x]
+            factors = [1.0] * len(self.g), [1.0] * len(self.g)
+        else:
+            x = dt / self.tau
+            factors = [float(v) for v in np.exp(-x)], [float(v) for v in -np.expm1(-x) / x]
+        self._last_factors = (dt, factors)
+        return factors
 
     def _arms(self, S0, S_vol, state, dt, with_history=False, out=None):
         """New arm stresses (into the arrays of ``out`` if given) and the total S (Voigt); with
@@ -249,17 +176,17 @@ class Viscoelastic(Material):
         r0 = self.base.response(kin, tangent=tangent).scaled(*self.instantaneous_factors)
         out_P, out_state = (None, None) if out is None else (out[0], out[-1])
         if kin.plane:
-            S0, S_vol = _plane_pull_back(kin, r0, not self._merged, (None, None) if out is None else
+            S0, S_vol = plane_pull_back(kin, r0, not self._merged, (None, None) if out is None else
                                          (out_state.instantaneous, out_state.volumetric))
         else:
-            S0, S_vol = _general_pull_back(kin, stress_from_response(kin, r0), r0, not self._merged)
+            S0, S_vol = general_pull_back(kin, stress_from_response(kin, r0), r0, not self._merged)
             if out is not None:
                 out_state.instantaneous[...] = S0
                 if S_vol is not None:
                     out_state.volumetric[...] = S_vol
         arms, S, history, gamma = self._arms(S0, S_vol, state, dt, with_history=tangent,
                                              out=None if out is None else out_state.arms)
-        P = _push_forward(kin, S, out_P)
+        P = push_forward(kin, S, out_P)
         new_state = ViscoelasticState(S0, S_vol, arms)
         if not tangent:
             return P, new_state
