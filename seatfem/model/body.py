@@ -8,65 +8,33 @@ a mesh simply add. Per element ``e`` and quadrature point ``q`` (see :mod:`.kine
     K_(ai)(bk) = Σ_q ∇₀N_aJ A_iJkL ∇₀N_bL dV,  A = ∂P/∂F   (material + geometric stiffness)
 
 plus, for ``Quad4R``, the hourglass forces of :mod:`.hourglass`, and, when the body moves, the
-bulk viscosity of :mod:`.bulk_viscosity`. Nodal sums go through a precomputed :class:`Scatter`;
-the force path keeps its arrays component-major, element index last (see :mod:`.element_kernels`),
-while the tangent is one batched product ``K_e = Σ_q dV Bᵀ A B``.
+bulk viscosity of :mod:`.bulk_viscosity` (its kernels in :mod:`.bulk_viscosity_kernels`). Nodal
+sums go through a precomputed :class:`Scatter`; the force path keeps its arrays component-major,
+element index last (see :mod:`.element_kernels`), while the tangent is one batched product
+``K_e = Σ_q dV Bᵀ A B``.
 The lumped mass is HRZ (diagonal of the consistent mass, scaled per element to its mass
 ``ρ A_e t``), so it sums to ``ρ · A · thickness`` and stays positive for quadratic elements.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any
-
 import numpy as np
 
 from seatfem.elements import Element, Quad4R
 from seatfem.errors import check_range
+from seatfem.model.body_state import BodyState
 from seatfem.model.bulk_viscosity import BulkViscosity
+from seatfem.model.bulk_viscosity_kernels import (add_pressure_stress, damping_matrices,
+                                                  volumetric_rate)
 from seatfem.model.hourglass import HourglassControl
 from seatfem.model.element_kernels import (component_major, corner_areas, element_major,
-                                           gather, gather_index, nodal_forces, nodal_gradient)
+                                           gather, gather_index, nodal_forces, nodal_gradient,
+                                           plane_strain_identity, weighted_stress)
 from seatfem.model.kinematics import (check_orientation, gradient_operator, inv2,
                                       reference_geometry)
 from seatfem.model.scatter import Scatter
 from seatfem.model.time_step import (eigenvalue_time_steps, quad_time_steps,
                                      triangle_time_steps, viscous_reduction)
-
-
-@dataclass(frozen=True)
-class BodyState:
-    """History of a body after a force call.
-
-    Attributes
-    ----------
-    material : Any
-        The material's state (leading shape ``(n_el, n_qp)``) or None.
-    volumetric_rate : (n_el,)
-        Element-mean ``ε̇_vol`` (1/s) of the call, for the bulk-viscosity step reduction.
-    hourglass_energy : float
-        Energy stored in the hourglass springs (stiffness form), J.
-    hourglass_power : float
-        Power dissipated by the viscous hourglass form, W.
-    bulk_viscosity_power : float
-        Power dissipated by bulk viscosity, W.
-    wave_speed : (n_qp, n_el) or None
-        Dilatational wave speed (m/s) the bulk viscosity used, kept for the next calls.
-    element_length : (n_el,) or None
-        Current element length (m) the bulk viscosity used, kept likewise.
-    wave_speed_age : int
-        Force calls since both were evaluated (see :class:`BulkViscosity`).
-    """
-
-    material: Any
-    volumetric_rate: np.ndarray
-    hourglass_energy: float = 0.0
-    hourglass_power: float = 0.0
-    bulk_viscosity_power: float = 0.0
-    wave_speed: np.ndarray | None = None
-    element_length: np.ndarray | None = None
-    wave_speed_age: int = 0
 
 
 class Body:
@@ -117,6 +85,7 @@ class Body:
         # work arrays of the force path, reused from call to call (they never leave the body)
         n_qp, n_en = self.volumes.shape[1], self.cells.shape[1]
         self._grad_buffer = np.empty((2, 2, n_qp, self.n_elements))      # F, then Ḟ
+        self._F_buffer = plane_strain_identity(n_qp, self.n_elements)     # element-major F
         self._rate_buffer = np.empty((2, 2, n_qp, self.n_elements))
         self._stress_buffer = np.empty((2, 2, n_qp, self.n_elements))    # dV P
         self._force_buffer = np.empty((2, n_en, self.n_elements))        # element forces
@@ -162,7 +131,7 @@ class Body:
         if self.element.cell_type == "quad4":                        # corners too (Quad4R)
             corner = corner_areas(self._reference_t + u_t)
             check_orientation(corner.T, self.first_element, self.part, "corner area")
-        return u_t, element_major(F2), F2, J
+        return u_t, element_major(F2, out=self._F_buffer), F2, J
 
     def _lengths(self, x_t: np.ndarray) -> np.ndarray:
         """Characteristic element length ``L_e = c_d Δt_e`` (n_el,) in the configuration
@@ -187,42 +156,26 @@ class Body:
     def _bulk_viscous(self, stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping):
         """Add the bulk-viscous ``dV · P = dV · p cof F`` into ``stress_volume (2, 2, n_qp,
         n_el)``; return the element-mean rate ``(n_el,)``, the power (W), with_damping the
-        element damping matrices, and the wave speed and length with their age.
-
-        ``ε̇_vol = tr(Ḟ F⁻¹) = (Ḟ : cof F) / J`` with ``cof F = [[F₂₂, −F₂₁], [−F₁₂, F₁₁]]``
-        — no inverse needed.
-        """
+        element damping matrices, and the wave speed and length with their age (formulas in
+        :mod:`.bulk_viscosity_kernels`)."""
         Fd = nodal_gradient(self._gradients_t, v_t, out=self._rate_buffer)   # Ḟ (2, 2, q, e)
-        rate = Fd[0, 0] * F2[1, 1]
-        rate -= Fd[0, 1] * F2[1, 0]
-        rate -= Fd[1, 0] * F2[0, 1]
-        rate += Fd[1, 1] * F2[0, 0]
-        rate /= J                                                          # (n_qp, n_el)
+        rate = volumetric_rate(Fd, F2, J)                                  # (n_qp, n_el)
         wave, length, age = self._wave_speed(u_t, F, mat_state, state)
         bv = self.bulk_viscosity
-        p = bv.pressure(rate, self.density, wave, length)
-        pdV = p * self._volumes_t
-        stress_volume[0, 0] += pdV * F2[1, 1]
-        stress_volume[0, 1] -= pdV * F2[1, 0]
-        stress_volume[1, 0] -= pdV * F2[0, 1]
-        stress_volume[1, 1] += pdV * F2[0, 0]
+        pdV = bv.pressure(rate, self.density, wave, length)
+        pdV *= self._volumes_t
+        add_pressure_stress(stress_volume, pdV, F2)
         power = float(np.einsum("qe,qe,qe->", pdV, rate, J))   # no BLAS call on the hot path
         C = None
         if with_damping:
-            JdV = J * self._volumes_t
-            slope = (bv.pressure_slope(rate, self.density, wave, length) * JdV).T   # (n_el, n_qp)
-            cof = np.stack([np.stack([F2[1, 1], -F2[1, 0]]), np.stack([-F2[0, 1], F2[0, 0]])])
-            inv_t = np.moveaxis(cof / J, (0, 1, 2, 3), (3, 2, 1, 0))        # F⁻¹ (n_el, n_qp, 2, 2)
-            current = self.gradients @ inv_t                                # ∂N_a/∂x_j
-            C = np.einsum("eqai,eqbk,eq->eaibk", current, current, slope, optimize=True)
-            C = C.reshape(self.n_elements, 2 * self.element.n_nodes, -1)
+            slope = bv.pressure_slope(rate, self.density, wave, length) * (J * self._volumes_t)
+            C = damping_matrices(self.gradients, F2, J, slope.T)
         return rate.mean(axis=0), power, C, (wave, length, age)
 
     def _forces(self, u_t, v_t, F, F2, J, P, mat_state, state, with_damping=False):
         """Component-major element forces ``(2, n_en, n_el)`` (a work array of the body),
         optional damping matrices ``(n_el, 2 n_en, 2 n_en)`` and the trial state."""
-        stress_volume = np.multiply(P.transpose(2, 3, 1, 0)[:2, :2], self._volumes_t,
-                                    out=self._stress_buffer)              # dV P (2, 2, q, e)
+        stress_volume = weighted_stress(P, self._volumes_t, out=self._stress_buffer)  # (2, 2, q, e)
         rate, power_bv, C = self._zero_rate, 0.0, None
         scales = state.wave_speed, state.element_length, state.wave_speed_age
         if self.bulk_viscosity is not None and v_t is not None and v_t.any():
@@ -313,7 +266,7 @@ class Body:
 
     def deformation_gradient(self, u: np.ndarray) -> np.ndarray:
         """``F (n_el, n_qp, 3, 3)`` at the quadrature points (``F_zz = 1``)."""
-        return self._kinematics(u)[1]
+        return self._kinematics(u)[1].copy()        # the body's work array is reused next call
 
     def cauchy_stress(self, u: np.ndarray, state: BodyState) -> np.ndarray:
         """Cauchy stress ``(n_el, n_qp, 3, 3)`` in Pa at the quadrature points."""

@@ -53,14 +53,40 @@ def nodal_gradient(gradients_t: np.ndarray, w_t: np.ndarray,
     return np.einsum("iae,Jqae->iJqe", w_t, gradients_t, out=out)
 
 
-def element_major(F2: np.ndarray) -> np.ndarray:
+def element_major(F2: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
     """Plane-strain ``F (n_el, n_qp, 3, 3)`` (``F_zz = 1``, out-of-plane shears 0) from its
     in-plane block ``F2 (2, 2, n_qp, n_el)``, which :func:`nodal_gradient` of the displacements
-    plus the identity gives."""
-    F = np.zeros(F2.shape[3:1:-1] + (3, 3))
-    F.transpose(2, 3, 1, 0)[:2, :2] = F2
-    F[..., 2, 2] = 1.0
+    plus the identity gives.
+
+    ``out``, if given, is an ``F`` from an earlier call (or :func:`plane_strain_identity`):
+    only its in-plane block is written. One copy per component: a single transposed copy of
+    the whole block measured 2.5× slower.
+    """
+    F = plane_strain_identity(F2.shape[2], F2.shape[3]) if out is None else out
+    view = F.transpose(2, 3, 1, 0)                                 # (3, 3, n_qp, n_el)
+    for i in range(2):
+        for j in range(2):
+            view[i, j] = F2[i, j]
     return F
+
+
+def plane_strain_identity(n_qp: int, n_el: int) -> np.ndarray:
+    """``F = I`` as ``(n_el, n_qp, 3, 3)``, the start of :func:`element_major`'s output."""
+    F = np.zeros((n_el, n_qp, 3, 3))
+    F[..., 0, 0] = F[..., 1, 1] = F[..., 2, 2] = 1.0
+    return F
+
+
+def weighted_stress(P: np.ndarray, volumes_t: np.ndarray, out: np.ndarray | None = None
+                    ) -> np.ndarray:
+    """``dV P`` in-plane and component-major, ``(2, 2, n_qp, n_el)``, from ``P (n_el, n_qp, 3, 3)``
+    and ``volumes_t (n_qp, n_el)`` (one product per component, as in :func:`element_major`)."""
+    out = np.empty((2, 2) + volumes_t.shape) if out is None else out
+    view = P.transpose(2, 3, 1, 0)
+    for i in range(2):
+        for j in range(2):
+            np.multiply(view[i, j], volumes_t, out=out[i, j])
+    return out
 
 
 def nodal_forces(stress_volume: np.ndarray, gradients_t: np.ndarray,
