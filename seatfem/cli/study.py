@@ -22,19 +22,20 @@ def add_parser(sub) -> None:
                        help="saf6060, elastic15000, elastic20000 (default: all three)")
     study.add_argument("--frequencies", nargs="+", type=float, default=None, metavar="F",
                        help="base frequencies, Hz (default: 0.1 1 10 20 30 50)")
-    study.add_argument("--cycles", type=int, default=None,
+    study.add_argument("--cycles", type=int, default=None, metavar="N",
                        help="cycles per case (50; 2 with --quick)")
-    study.add_argument("--mesh-size", type=float, default=None,
+    study.add_argument("--mesh-size", type=float, default=None, metavar="M",
                        help="far-field element size, m (default: each case's own)")
     study.add_argument("--integrator", default="auto", choices=("auto", "explicit", "implicit"),
                        help="auto (default): the cheapest that meets the accuracy target")
     where = study.add_mutually_exclusive_group()
-    where.add_argument("--workers", type=int, default=None,
+    where.add_argument("--workers", type=int, default=None, metavar="N",
                        help="local worker processes (default 2)")
     where.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                       help="a Dask scheduler, e.g. tcp://host:8786 (pip install seatfem[dask])")
+                       help="a Dask scheduler, e.g. tcp://host:8786, whose workers see --out "
+                            "(pip install seatfem[dask])")
     study.add_argument("--quiet", action="store_true", help="no line per case on stderr")
-    study.add_argument("--out", required=True, help="the study's directory")
+    study.add_argument("--out", required=True, metavar="DIR", help="the study's directory")
     study.set_defaults(func=run_study_command)
 
 

@@ -3,7 +3,9 @@
 :func:`run_study` runs :func:`~seatfem.study.run.run_case` once per :class:`Case`, each into
 ``out_dir/<case.name>/``, on any :class:`concurrent.futures.Executor`: local processes by
 default (:func:`default_executor`), a thread pool, or a Dask cluster's
-``distributed.Client(address).get_executor()``. It keeps going whatever happens to one case:
+``distributed.Client(address).get_executor()``, whose workers must see ``out_dir`` (a shared
+file system: each case writes its own directory there). It keeps going whatever happens to one
+case:
 
 * a case whose ``summary.json`` was written with the inputs it would run with now is
   **skipped** (its summary reused; nothing is submitted);
