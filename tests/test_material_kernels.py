@@ -1,0 +1,59 @@
+"""Hot-path details of the plane-strain stress: the hyperfoam's divided difference, one F
+versus a batch, and the Prony factors a material keeps between calls."""
+
+import numpy as np
+
+from seatfem.materials import saf6060, saf6060_foam
+from seatfem.materials.kinematics import PlaneStrainKinematics, expm1_over
+
+
+def test_hyperfoam_divided_difference_equals_its_definition_and_limit():
+    foam = saf6060_foam()
+    lam1 = np.array([1.3, 0.9, 0.5, 1.0 + 1e-9])
+    lam2 = np.array([0.7, 0.6, 0.45, 1.0])
+    lam = (lam1, lam2, 1.0)
+    e = tuple(np.log(x) for x in lam)
+    J = lam1 * lam2
+    r = foam.principal_response(lam, e, J, np.log(J), pairs=((0, 1),))
+    definition = (r.tau[0] - r.tau[1]) / (lam1**2 - lam2**2)
+    assert np.allclose(r.theta[0][:3], definition[:3], rtol=1e-12)
+    # at equal stretches: θ → Σ μ_i λ^(α_i − 2)
+    same = (np.array([0.8, 1.0]), np.array([0.8, 1.0]), 1.0)
+    Js = same[0] * same[1]
+    rs = foam.principal_response(same, tuple(np.log(x) for x in same), Js, np.log(Js), pairs=((0, 1),))
+    limit = sum(m * same[0] ** (a - 2.0) for m, a in zip(foam.mu, foam.alpha))
+    assert np.allclose(rs.theta[0], limit, rtol=1e-13)
+    assert np.isclose(r.theta[0][3], limit[1], rtol=1e-7)        # λ₁ = 1 + 1e-9, λ₂ = 1
+
+
+def test_expm1_over_zero_and_scalars():
+    d = np.array([0.0, 1e-12, 0.3])
+    assert expm1_over(d, 2.0).tolist() == [2.0, expm1_over(1e-12, 2.0), np.expm1(0.6) / 0.3]
+    assert float(expm1_over(0.0, 19.8)) == 19.8
+
+
+def test_one_plane_strain_F_gives_the_batch_values():
+    rng = np.random.default_rng(0)
+    F = np.zeros((6, 3, 3))
+    F[:, :2, :2] = np.eye(2) + 0.2 * rng.standard_normal((6, 2, 2))
+    F[:, 2, 2] = 1.0
+    batch = PlaneStrainKinematics(F)
+    for i in range(6):
+        one = PlaneStrainKinematics(F[i])
+        for name in ("E", "H", "K", "G", "Q", "R", "J", "log_J"):
+            assert getattr(one, name) == getattr(batch, name)[i], name
+        assert one.lam[1] == batch.lam[1][i] and one.log_lam[1] == batch.log_lam[1][i]
+
+
+def test_prony_factors_follow_the_increment():
+    """A material keeps the latest increment's (a_i, γ_i); another dt must not reuse them."""
+    rng = np.random.default_rng(1)
+    F = np.zeros((50, 1, 3, 3))
+    F[..., :2, :2] = np.eye(2) + 0.1 * rng.standard_normal((50, 1, 2, 2))
+    F[..., 2, 2] = 1.0
+    kept = saf6060()
+    for dt in (1e-4, 3e-2, 1e-4, 0.0):
+        P, state = kept.first_piola_kirchhoff(F, None, dt)
+        P_fresh, state_fresh = saf6060().first_piola_kirchhoff(F, None, dt)
+        assert np.array_equal(P, P_fresh)
+        assert all(np.array_equal(a, b) for a, b in zip(state.arms, state_fresh.arms))
