@@ -105,7 +105,10 @@ class PlaneStrainKinematics:
     plane = True
 
     def __init__(self, F: np.ndarray):
-        a, b, c, d = F[..., 0, 0], F[..., 0, 1], F[..., 1, 0], F[..., 1, 1]
+        # contiguous copies: every later operation on them (here, in the pull-back and in the
+        # stress) then runs over contiguous memory, which more than pays for the four copies
+        flat = F.reshape(F.shape[:-2] + (9,))
+        a, b, c, d = (flat[..., k].copy() for k in (0, 1, 3, 4))
         self.a, self.b, self.c, self.d = a, b, c, d
         # every line is a few whole-array operations: the stress call's hot path
         E, H, K, G = (np.empty(F.shape[:-2]) for _ in range(4))   # arrays even for one F
