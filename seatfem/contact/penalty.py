@@ -38,6 +38,7 @@ from seatfem.contact.kinematics import segment_pair, unit_normals, vertex_pair
 from seatfem.contact.parameters import positive_per_node
 from seatfem.contact.search import SegmentSearch, closest_segment
 from seatfem.contact.state import SLIP, STICK, ContactReport, ContactState
+from seatfem.contact.stick_transport import carried_stick_points
 from seatfem.contact.surface import MasterSurface, tributary_lengths
 from seatfem.errors import InputError, check_range
 
@@ -250,7 +251,7 @@ class PenaltyContact:
         kin = segment_pair(x[self.slave_nodes[j]], x[edges[:, 0]], x[edges[:, 1]], with_tangent)
         out.gap[j] = kin.gap
         fn, k_eff, damping_force = self._normal_force(j, kin.gap, dt, state)
-        stick_xi = self._stick_points(state, j, seg[j], kin.xi)
+        stick_xi = carried_stick_points(self.surface, state, j, seg[j], kin.xi)
         result = return_mapping(fn, kin.xi, stick_xi, kin.length, self.k_tangent[j],
                                 self.friction, fresh=state.segment[j] < 0)
         f6 = pair_forces(kin, fn, result, self.k_tangent[j])
@@ -288,31 +289,6 @@ class PenaltyContact:
                   + fn[:, None, None] * h_gap[touching]) if with_tangent else None
         out.add(w, np.column_stack([self.slave_nodes[w], edges[touching]]), fn[:, None] * dg,
                 blocks)
-
-    def _stick_points(self, state, j, seg, xi) -> np.ndarray:
-        """Stick point ξ₀ of pairs ``j`` expressed on their current segments ``seg`` (p,).
-
-        A new contact sticks at the foot point it had in the previous call (where it entered),
-        or where it touches if it had none (ξ₀ = ξ). A stick point left on another segment of
-        the same chain is carried over by arc length, measured in the configuration of the call
-        that made ``state`` (so ξ₀ is a constant of this call), the short way round a closed
-        loop; on another chain the contact starts afresh.
-        """
-        old = state.segment[j]
-        stick = np.where(old < 0, xi, state.stick_xi[j])
-        moved = (old >= 0) & (old != seg)
-        if not np.any(moved):
-            return stick
-        surface, lengths, arc = self.surface, state.master_length, state.master_arc
-        m_idx, o, new = np.flatnonzero(moved), old[moved], seg[moved]
-        delta = arc[o] + state.stick_xi[j][m_idx] * lengths[o] - arc[new]
-        chain = surface.chain[new]
-        perimeter = np.bincount(surface.chain, lengths, surface.n_chains)[chain]
-        wrapped = (delta + 0.5 * perimeter) % perimeter - 0.5 * perimeter
-        delta = np.where(surface.closed[chain], wrapped, delta)
-        carried = delta / lengths[new]
-        stick[m_idx] = np.where(surface.chain[o] == chain, carried, xi[m_idx])
-        return stick
 
     def _check_penetration(self, gap, time, step) -> None:
         deep = np.flatnonzero(-gap > 0.5 * self.element_size)
