@@ -10,7 +10,7 @@ Reads the points that ``bench/speed_accuracy_reference.py`` ran
   amplitude, the steady peak B pressure and the steady peak von Mises near the IT (the settle:
   settled B pressure and von Mises). A non-monotone sequence keeps the finest value, with the
   spread as its uncertainty. At 1 Hz the HHT step error is added from the step sequence at
-  0.012 m (20/40/80/160 increments a cycle, Richardson in ``Δt ∝ 1/N``).
+  0.012 m (20/40/80 increments a cycle, Richardson in ``Δt ∝ 1/N``).
 * **points**: every run with its wall time and its relative error against the reference;
 * **fronts**: the Pareto front (no other point is both cheaper and more accurate) per frequency,
   on the error of the B amplitude;
@@ -24,6 +24,7 @@ there the wall time mostly measures the others' load); the wall time is kept bes
   estimated wall time on 2 cores at the chosen fidelity and its expected error.
 
 Run: ``python bench/speed_accuracy.py [--run]``. The last line printed is one JSON object.
+``--fidelity-table`` prints the measured tables of :mod:`seatfem.study.fidelity` instead.
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
-from seatfem.study.fidelity import choose_fidelity
+from seatfem.study.fidelity import choose_fidelity, mesh_cost
 from seatfem.study.richardson import richardson
 from speed_accuracy_reference import (RESULTS, load_runs, reference_points, run_missing,
                                       sweep_points)
@@ -111,8 +112,13 @@ def _step_correction(runs, f: float, figure: str, mesh_value: float) -> dict:
 
 
 def label(r: dict) -> str:
-    """Short name of a point, e.g. ``explicit 12 mm`` or ``HHT/20 12 mm tri``."""
-    method = "explicit" if r["integrator"] == "explicit" else f"HHT/{r['increments_per_cycle']}"
+    """Short name of a point, e.g. ``explicit 12 mm``, ``HHT/20 12 mm tri``, ``settle 8 mm``."""
+    if not r["cycles"]:
+        method = "settle"
+    elif r["integrator"] == "explicit":
+        method = "explicit"
+    else:
+        method = f"HHT/{r['increments_per_cycle']}"
     extra = "" if r["element"] == "quad" else f" {r['element']}"
     if r["penalty_scale"] != 10.0:
         extra += f" penalty×{r['penalty_scale']:g}"
@@ -195,18 +201,22 @@ def _same_choice(p: dict, chosen) -> bool:
             and p["increments_per_cycle"] == chosen.increments_per_cycle)
 
 
-def goals(points_by_case, fits) -> dict:
-    """The printed goals (see the module docstring)."""
+def goals(points_by_case, refs) -> dict:
+    """The printed goals (see the module docstring); a point meets the target when its
+    deviation from the reference does (the reference's own uncertainty is reported beside)."""
     per_frequency = {}
+    figure = FRONT_FIGURE["vibration"]
     for case, points in points_by_case.items():
-        if case == "settle":
+        if case == "settle" or figure not in refs.get(case, {}):
             continue
-        figure = FRONT_FIGURE["vibration"]
-        meeting = [p for p in points if p["errors"].get(figure, math.inf) <= TARGET]
+        ok = lambda p: p["errors"][figure] <= TARGET  # noqa: E731
+        meeting = [p for p in points if ok(p)]
         cheapest = min(meeting, key=lambda p: p["cost_s"], default=None)
         chosen = choose_fidelity(float(case))
         match = [p for p in points if _same_choice(p, chosen)]
-        entry = {"chosen": {"integrator": chosen.integrator, "mesh_size_m": chosen.mesh_size_m,
+        entry = {"reference_uncertainty": refs[case][figure]["uncertainty"],
+                 "reference_behaviour": refs[case][figure]["behaviour"],
+                 "chosen": {"integrator": chosen.integrator, "mesh_size_m": chosen.mesh_size_m,
                             "increments_per_cycle": chosen.increments_per_cycle,
                             "expected_error": chosen.expected_error},
                  "cheapest_meeting_target": cheapest and {k: cheapest[k] for k in
@@ -216,7 +226,7 @@ def goals(points_by_case, fits) -> dict:
             entry.update({"chosen_measured": {k: m[k] for k in ("label", "cost_s", "errors")},
                           "cost_ratio": m["cost_s"] / cheapest["cost_s"],
                           "within_1_5x": m["cost_s"] <= 1.5 * cheapest["cost_s"],
-                          "chosen_meets_target": m["errors"].get(figure, math.inf) <= TARGET})
+                          "chosen_meets_target": ok(m)})
         else:
             entry["note"] = "the chosen configuration was not measured" if cheapest else \
                 "no measured point meets the target"
@@ -224,29 +234,84 @@ def goals(points_by_case, fits) -> dict:
     return {"per_frequency": per_frequency, "study": study_estimate()}
 
 
+#: Settle cost of each cushion relative to SAF 6060 (``python bench/seat_settle.py --repeats 3``
+#: on the default mesh: 5.7, 13.3 and 17.8 s); the vibration costs the same on every cushion.
+SETTLE_FACTOR = {"saf6060": 1.0, "elastic15000": 13.3 / 5.7, "elastic20000": 17.8 / 5.7}
+
+
 def study_estimate() -> dict:
     """The full study at the chosen fidelities: 3 cushions × 5 frequencies × 50 cycles, two
-    cases at a time on 2 cores (CPU seconds / 2), from the cost model of
-    :mod:`seatfem.study.fidelity`."""
-    cases = []
+    cases at a time on 2 cores (the larger of half the total and the longest case), from the
+    cost model of :mod:`seatfem.study.fidelity` (CPU s of one core)."""
+    cases, total, longest = [], 0.0, 0.0
     for f in STUDY_FREQUENCIES:
         chosen = choose_fidelity(f, cycles=STUDY_CYCLES)
+        settle = mesh_cost(chosen.mesh_size_m).settle_s
+        walls = {c: chosen.expected_wall_s + (k - 1.0) * settle for c, k in SETTLE_FACTOR.items()}
+        total += sum(walls.values())
+        longest = max(longest, *walls.values())
         cases.append({"frequency_hz": f, "integrator": chosen.integrator,
                       "mesh_size_m": chosen.mesh_size_m,
                       "increments_per_cycle": chosen.increments_per_cycle,
-                      "expected_error": chosen.expected_error,
-                      "case_wall_s": chosen.expected_wall_s})
-    total = STUDY_CUSHIONS * sum(c["case_wall_s"] for c in cases)
-    return {"cases": cases, "cpu_s": total, "wall_s_on_2_cores": total / CORES,
-            "wall_min_on_2_cores": total / CORES / 60.0,
+                      "expected_error": chosen.expected_error, "case_s": walls,
+                      "reason": chosen.reason})
+    wall = max(total / CORES, longest)
+    return {"cases": cases, "cpu_s": total, "wall_s_on_2_cores": wall,
+            "wall_min_on_2_cores": wall / 60.0,
             "expected_error_max": max(c["expected_error"] for c in cases),
-            "note": "SAF 6060 costs for all three cushions; the elastic cushions settle slower"}
+            "note": "SAF 6060 vibration costs for all three cushions; settles scaled by "
+                    "SETTLE_FACTOR; one core per case, on an idle machine"}
+
+
+def fidelity_tables(result: dict) -> str:
+    """``MESHES`` and ``MEASURED`` of :mod:`seatfem.study.fidelity` as Python source, from a
+    result dict: per mesh the median stable step and increment costs and the settle's cost;
+    per measured frequency every Quad4R setting with its deviation from the reference and,
+    for HHT, its measured cycle cost. A run that *is* the reference (deviation 0; the finest
+    mesh when the sequence is not extrapolated) is left out: its error is not measured."""
+    figure = FRONT_FIGURE["vibration"]
+    vib = [p for case, pts in result["points"].items() if case != "settle" for p in pts
+           if p["element"] == "quad" and p["penalty_scale"] == 10.0]
+    settles = {p["mesh_size_m"]: p["cost_s"] for p in result["points"]["settle"]
+               if p["element"] == "quad"}
+    lines = ["MESHES = ("]
+    for h in sorted({p["mesh_size_m"] for p in vib}, reverse=True):
+        ex = [p for p in vib if p["mesh_size_m"] == h and p["integrator"] == "explicit"]
+        im = [p for p in vib if p["mesh_size_m"] == h and p["integrator"] == "implicit"]
+        if not ex or not im or h not in settles:
+            continue
+        step = float(np.median([p["stable_step_s"] for p in ex]))
+        c_e = float(np.median([p["increment_cost_s"] for p in ex]))
+        c_i = float(np.median([p["increment_cost_s"] for p in im]))
+        lines.append(f"    MeshCost({h:g}, {step:.3g}, {c_e:.3g}, {c_i:.3g}, {settles[h]:.3g}),")
+    lines += [")", "", "MEASURED = {"]
+    edges = {"1": "1.0", "20": "20.0", "50": "math.inf"}
+    for case, edge in edges.items():
+        ref = result["references"].get(case, {}).get(figure)
+        if not ref:
+            continue
+        lines.append(f"    {edge}: ({float(case):.1f}, (")
+        for p in sorted((p for p in result["points"][case] if p["element"] == "quad"
+                         and p["penalty_scale"] == 10.0 and p["errors"][figure] > 0.0),
+                        key=lambda p: p["cost_s"]):
+            bound = p["errors"][figure]
+            cycle = f", {p['cycle_cost_s']:.3g}" if p["integrator"] == "implicit" else ""
+            lines.append(f"        Setting({p['integrator']!r}, {p['mesh_size_m']:g}, "
+                         f"{p['increments_per_cycle']}, {bound:.3g}{cycle}),")
+        lines.append("    )),")
+    lines.append("}")
+    return "\n".join(lines)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--run", action="store_true", help="run the missing points first")
+    parser.add_argument("--fidelity-table", action="store_true",
+                        help="print the tables of seatfem.study.fidelity from the results")
     args = parser.parse_args()
+    if args.fidelity_table:
+        print(fidelity_tables(json.loads(OUT.read_text())))
+        return
     if args.run:
         run_missing(reference_points() + sweep_points())
     runs = load_runs()
@@ -258,7 +323,7 @@ def main() -> None:
     fits = cost_fits(runs)
     result = {"target": TARGET, "cycles": _cycles(runs), "load_average_now": os.getloadavg(),
               "references": refs, "points": points, "fronts": fronts, "fits": fits,
-              "goals": goals(points, fits),
+              "goals": goals(points, refs),
               "command": "python bench/speed_accuracy_reference.py --set all && "
                          "python bench/speed_accuracy.py"}
     OUT.write_text(json.dumps(result, indent=1) + "\n")

@@ -9,11 +9,13 @@ a point already in the file is not run again, so an interrupted sweep goes on wh
 The point sets:
 
 ``reference`` — SAF 6060: the settle alone at mesh sizes 0.03/0.02/0.012/0.008 m, explicit runs
-at 20 and 50 Hz on 0.02/0.012/0.008 m, HHT at 1 Hz with 80 increments a cycle on the same three
-meshes (Richardson extrapolation in ``bench/speed_accuracy.py``), and a step sequence at 1 Hz.
-``sweep`` — the cheaper points that make the error-versus-cost front: coarse meshes, HHT with
-10…80 increments a cycle at every frequency, explicit at 1 Hz on the coarsest mesh, Tri3 and
-penalty scales where run_case offers them.
+at 20 and 50 Hz on 0.03/0.02/0.012/0.008 m, HHT at 1 Hz with 80 increments a cycle on
+0.02/0.012/0.008 m (Richardson extrapolation in ``bench/speed_accuracy.py``), and the step
+sequence 20/40/80 increments a cycle at 1 Hz on 0.012 m.
+``sweep`` — the cheaper points that make the error-versus-cost front: HHT with 10…80
+increments a cycle at every frequency, Tri3 and penalty scales where run_case offers them.
+Explicit runs at 1 Hz are not run: the explicit step does not depend on the drive, so their
+cost is that of a 20 Hz cycle times 20 (:mod:`seatfem.study.fidelity` prices them so).
 
 Every vibration point runs ``CYCLES`` cycles, so all points of one frequency are compared at the
 same cycle count. Besides the run's own B amplitude (over all its cycles, start-up included) the
@@ -71,24 +73,26 @@ def reference_points(cushion: str = "saf6060") -> list[dict]:
     pts = [settle_point(h, cushion) for h in (0.03, 0.02, 0.012, 0.008)]
     for f in (50.0, 20.0):
         pts += [point(cushion, f, "explicit", h) for h in (0.02, 0.012, 0.008)]
-    pts += [point(cushion, 1.0, "implicit", h, 80) for h in (0.02, 0.012, 0.008)]
-    pts += [point(cushion, 1.0, "implicit", 0.012, n) for n in (20, 40, 160)]
+    pts += [point(cushion, f, "explicit", 0.03) for f in (50.0, 20.0)]
+    pts += [point(cushion, 1.0, "implicit", h, 80) for h in (0.02, 0.012)]
+    pts += [point(cushion, 1.0, "implicit", 0.012, n) for n in (20, 40)]
+    pts += [point(cushion, 1.0, "implicit", 0.008, 80)]
     return pts
 
 
 def sweep_points(cushion: str = "saf6060") -> list[dict]:
-    pts = [point(cushion, f, "explicit", 0.03) for f in (50.0, 20.0)]
-    for f in (50.0, 20.0):
+    pts = []
+    for f in (20.0, 50.0):
         pts += [point(cushion, f, "implicit", h, n) for h in (0.03, 0.02, 0.012)
                 for n in (10, 20, 40)]
         pts += [point(cushion, f, "implicit", 0.012, 80)]
     pts += [point(cushion, 1.0, "implicit", h, n) for h in (0.03, 0.02) for n in (10, 20, 40)]
     pts += [point(cushion, 1.0, "implicit", 0.012, 10)]
-    pts += [point(cushion, 1.0, "explicit", 0.03)]
-    if "element" in inspect.signature(run_case).parameters:
+    options = inspect.signature(run_case).parameters
+    if "element" in options:
         pts += [settle_point(h, cushion, "tri") for h in (0.03, 0.02, 0.012)]
         pts += [point(cushion, 20.0, "explicit", h, element="tri") for h in (0.03, 0.02, 0.012)]
-    if "penalty_scale" in inspect.signature(run_case).parameters:
+    if "penalty_scale" in options:
         pts += [point(cushion, 20.0, "explicit", 0.012, penalty_scale=s) for s in (3.0, 30.0)]
     return pts
 
@@ -161,12 +165,12 @@ def load_runs(path: Path = RESULTS) -> list[dict]:
 
 def run_missing(points: list[dict], path: Path = RESULTS) -> list[dict]:
     """Run the points not yet in ``path``, appending each result as it finishes (a failed
-    point is printed, not kept, so that the next sweep tries it again)."""
-    done = {identity(r) for r in load_runs(path) if "failed" not in r}
+    point is printed, not kept, so that the next sweep tries it again). The file is read again
+    before each point, so two sweeps may share it."""
     path.parent.mkdir(parents=True, exist_ok=True)
     new = []
     for p in points:
-        if identity(p) in done:
+        if identity(p) in {identity(r) for r in load_runs(path) if "failed" not in r}:
             continue
         try:
             record = {**run_point(p), "code": CODE}
@@ -184,13 +188,15 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--set", choices=("reference", "sweep", "all"), default="all")
     parser.add_argument("--cushion", default="saf6060")
+    parser.add_argument("--reverse", action="store_true",
+                        help="last point first (a second sweep sharing the results file)")
     args = parser.parse_args()
     points = []
     if args.set in ("reference", "all"):
         points += reference_points(args.cushion)
     if args.set in ("sweep", "all"):
         points += sweep_points(args.cushion)
-    new = run_missing(points)
+    new = run_missing(points[::-1] if args.reverse else points)
     print(json.dumps({"points_run": len(new), "wall_s": sum(r.get("wall_s", 0.0) for r in new),
                       "failed": sum("failed" in r for r in new)}))
 

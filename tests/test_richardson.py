@@ -8,7 +8,7 @@ from seatfem.errors import InputError
 from seatfem.study.richardson import observed_order, richardson
 
 
-@pytest.mark.parametrize("p", [0.5, 1.0, 2.0, 3.7])
+@pytest.mark.parametrize("p", [0.6, 1.0, 2.0, 3.7])
 @pytest.mark.parametrize("sizes", [(0.01, 0.02, 0.04), (0.008, 0.012, 0.02)])
 def test_known_order_and_limit_are_recovered(p, sizes):
     limit, c = 3.5, -40.0
@@ -59,6 +59,17 @@ def test_differences_that_do_not_shrink_are_not_extrapolated():
     assert r.behaviour == "not converging" and r.order < 0
     assert r.extrapolated == 2.0 and r.uncertainty == pytest.approx(1.25 * 0.1)
     assert r.spread == pytest.approx(0.15)
+
+
+@pytest.mark.parametrize("p", [0.2, 6.5])
+def test_orders_outside_the_credible_band_are_not_extrapolated(p):
+    sizes = (0.008, 0.012, 0.02)
+    values = [1.0 - 0.1 * (h / 0.02) ** p for h in sizes]
+    r = richardson(sizes, values)
+    assert r.behaviour == "not asymptotic" and r.order == pytest.approx(p, rel=1e-8)
+    assert r.extrapolated == values[0]
+    assert r.uncertainty == pytest.approx(1.25 * abs(values[1] - values[0]) / values[0])
+    assert richardson(sizes, values, orders=(0.1, 10.0)).behaviour == "monotone"
 
 
 def test_constant_values_are_exact():

@@ -18,9 +18,11 @@ index* of the fine value (Roache; Celik et al. 2008, J. Fluids Eng. 130, 078001)
 .. math::  \\mathrm{GCI} = F_s \\frac{|\\varepsilon_{21}/\\varphi_1|}{(h_2/h_1)^p - 1},
            \\quad F_s = 1.25 .
 
-When the differences change sign (oscillatory), or do not shrink fast enough for a positive
-order (``p ≤ 0``: not yet in the asymptotic range), there is no extrapolation: the finest value
-is kept and its uncertainty is the fine pair's difference with the same safety factor,
+When the differences change sign (oscillatory), do not shrink fast enough for a positive
+order (``p ≤ 0``), or give an order outside a credible band (default 0.5 ≤ p ≤ 4: a lower order
+extrapolates far beyond the data, a higher one is three nearly equal values read as
+convergence; either says the sizes are not yet in the asymptotic range), there is no
+extrapolation: the finest value is kept and its uncertainty is the fine pair's difference with the same safety factor,
 ``F_s |ε21/φ1|``; the relative spread of all three values is kept beside it (``spread``), as
 the coarsest value of a non-asymptotic sequence may be far off.
 
@@ -42,6 +44,8 @@ from seatfem.errors import InputError
 SAFETY_FACTOR = 1.25
 #: Orders searched for, |p| ≤ this.
 MAX_ORDER = 20.0
+#: Observed orders trusted for an extrapolation.
+CREDIBLE_ORDERS = (0.5, 4.0)
 
 
 @dataclass(frozen=True)
@@ -59,7 +63,8 @@ class Richardson:
     uncertainty : float
         Relative uncertainty of ``extrapolated``: the GCI of the fine value, or
         ``F_s |ε21/φ1|`` when there is no extrapolation.
-    behaviour : {"monotone", "oscillatory", "not converging", "constant"}
+    behaviour : {"monotone", "oscillatory", "not converging", "not asymptotic", "constant"}
+        ``"monotone"`` only when extrapolated.
     spread : float
         ``max |φ_i − φ1| / |φ1|``.
     """
@@ -102,7 +107,8 @@ def observed_order(sizes, values) -> float:
     return float(brentq(g, -MAX_ORDER, MAX_ORDER, xtol=1e-12))
 
 
-def richardson(sizes, values, safety: float = SAFETY_FACTOR) -> Richardson:
+def richardson(sizes, values, safety: float = SAFETY_FACTOR,
+               orders: tuple[float, float] = CREDIBLE_ORDERS) -> Richardson:
     """Extrapolate three values to ``h → 0`` (see the module docstring).
 
     Parameters
@@ -113,6 +119,8 @@ def richardson(sizes, values, safety: float = SAFETY_FACTOR) -> Richardson:
         The quantity at those sizes (the finest non-zero).
     safety : float
         ``F_s`` of the GCI.
+    orders : (float, float)
+        Observed orders trusted for an extrapolation (outside: ``"not asymptotic"``).
 
     Returns
     -------
@@ -134,8 +142,9 @@ def richardson(sizes, values, safety: float = SAFETY_FACTOR) -> Richardson:
         return Richardson(sizes, values, math.nan, f1, 0.0, "constant")
     e21 = f2 - f1
     p = observed_order(sizes, values)
-    if math.isnan(p) or p <= 0.0:
-        behaviour = "oscillatory" if math.isnan(p) else "not converging"
+    if math.isnan(p) or not orders[0] <= p <= orders[1]:
+        behaviour = ("oscillatory" if math.isnan(p) else "not converging" if p <= 0.0
+                     else "not asymptotic")
         return Richardson(sizes, values, p, f1, safety * abs(e21 / f1), behaviour, spread)
     extrapolated = f1 - e21 * h1 ** p / (h2 ** p - h1 ** p)
     gci = safety * abs(e21 / f1) / ((h2 / h1) ** p - 1.0)

@@ -55,22 +55,24 @@ def _save(fig, path: Path, caption: str) -> Path:
 
 def error_cost_figure(points: list[dict], front: list[str], figure: str, title: str,
                       path: Path, target: float = 0.02, chosen: str | None = None,
-                      caption: str = "", what: str = "") -> Path:
+                      caption: str = "", what: str = "", uncertainty: float = 0.0) -> Path:
     """Error on ``figure`` against cost (CPU s) for ``points`` (dicts with ``label``,
     ``integrator``, ``mesh_size_m``, ``cost_s`` and ``errors``), the front (labels, cheap to
-    dear) joined by a line, the target as a horizontal line, ``chosen`` ringed; ``what`` names
-    the quantity on the y axis."""
+    dear) joined by a line, the target as a horizontal line, errors below 0.1 % at 0.1 %, ``chosen`` ringed; ``what`` names
+    the quantity on the y axis; errors below the reference's ``uncertainty`` lie in a grey
+    band (the reference cannot tell them apart)."""
     fig, ax = _figure()
     sizes = sorted({p["mesh_size_m"] for p in points})
     colours = dict(zip(sizes, plt.cm.viridis(np.linspace(0.0, 0.85, max(len(sizes), 1)))))
-    floor = 1e-4                                   # errors below it are drawn at it (log axis)
+    floor = 1e-3                                   # errors below it are drawn at it (log axis)
     for p in points:
         if figure not in p["errors"]:
             continue
         ax.scatter(p["cost_s"], max(p["errors"][figure], floor), s=46,
                    marker=_MARKERS.get(p["integrator"], "^"), color=colours[p["mesh_size_m"]],
                    edgecolor="k" if p.get("element", "quad") == "quad" else "r", zorder=3)
-        ax.annotate(p["label"], (p["cost_s"], max(p["errors"][figure], floor)), fontsize=7,
+        text = p["label"] + (" (the reference run)" if p["errors"][figure] == 0.0 else "")
+        ax.annotate(text, (p["cost_s"], max(p["errors"][figure], floor)), fontsize=7,
                     xytext=(4, 3), textcoords="offset points")
     on_front = [next(p for p in points if p["label"] == name) for name in front]
     if on_front:
@@ -82,6 +84,9 @@ def error_cost_figure(points: list[dict], front: list[str], figure: str, title: 
         ax.scatter(c["cost_s"], max(c["errors"][figure], floor), s=260, facecolor="none",
                    edgecolor="tab:red", lw=2, label=f"choose_fidelity: {chosen}", zorder=4)
     ax.axhline(target, color="tab:red", lw=1, ls=":", label=f"target {target:.0%}")
+    if uncertainty > floor:
+        ax.axhspan(floor / 2, uncertainty, color="0.85", zorder=0,
+                   label=f"reference uncertainty {uncertainty:.1%}")
     for size in sizes:
         ax.scatter([], [], color=colours[size], marker="o", label=f"mesh {1e3 * size:g} mm")
     ax.scatter([], [], color="w", edgecolor="k", marker="o", label="explicit")
@@ -160,8 +165,8 @@ def speed_accuracy_figures(out: Path, quick: bool = False,
         where = f"Data: `{SPEED_ACCURACY_COMMAND}` (bench/results/speed_accuracy.json)"
         for case, (title, figure, what) in CASES.items():
             points = data["points"].get(case)
-            if not points:
-                continue
+            if not points or not any(figure in p["errors"] for p in points):
+                continue                              # not measured, or no reference yet
             goal = data.get("goals", {}).get("per_frequency", {}).get(case, {})
             chosen = (goal.get("chosen_measured") or {}).get("label")
             name = "settle" if case == "settle" else f"{case}hz"
@@ -173,7 +178,8 @@ def speed_accuracy_figures(out: Path, quick: bool = False,
                        "one run per point.")
             written.append(error_cost_figure(points, data["fronts"][case], figure, title,
                                              out / f"speed_accuracy_{name}.png",
-                                             data["target"], chosen, caption, what))
+                                             data["target"], chosen, caption, what,
+                                             ref.get("uncertainty", 0.0)))
         if data.get("fits"):
             written.append(run_cost_figure(data["fits"], out / "run_cost.png", where + "."))
     throughput = results / "explicit_throughput.json"
