@@ -10,6 +10,8 @@ import pytest
 import seatfem.study.run as run_module
 from seatfem.cli import main
 from seatfem.scene import PaperScene
+from seatfem.study.run_inputs import Sampling
+from seatfem.study.scene_file import PAPER_SCENE_FILE
 
 
 def run_cli(*args):
@@ -41,6 +43,31 @@ def test_quick_run_writes_the_outputs(tmp_path):
                       "elastic20000", "--resume", "--out", str(tmp_path))
     assert refused.returncode == 2
     one_error_line(refused, "frequency_hz")
+    # the run's scene.toml repeats it: the same history to the last digit
+    again = run_cli(str(tmp_path / "scene.toml"), "--no-progress", "--out", str(tmp_path / "2"))
+    assert again.returncode == 0, again.stderr[-2000:]
+    assert (tmp_path / "2" / "history.csv").read_text() == (tmp_path / "history.csv").read_text()
+    assert (tmp_path / "2" / "scene.toml").read_text() == (tmp_path / "scene.toml").read_text()
+
+
+def test_command_line_overrides_the_file(tmp_path):
+    from argparse import Namespace
+
+    from seatfem.cli.run import resolve
+
+    path = tmp_path / "scene.toml"
+    path.write_text('[materials]\ncushion = "elastic15000"\n[run]\nfrequency_hz = 1.0\n'
+                    'cycles = 3\n[scene]\nfriction = 0.3\n')
+    plain = dict(scene=str(path), cushion=None, frequency=None, cycles=None, settle=None,
+                 mesh_size=None, integrator=None, increments_per_cycle=None, element=None,
+                 accuracy=None, quick=False)
+    from_file = resolve(Namespace(**plain))
+    assert (from_file.run["cushion"], from_file.run["frequency_hz"], from_file.run["cycles"],
+            from_file.scene.friction) == ("elastic15000", 1.0, 3, 0.3)
+    changed = resolve(Namespace(**(plain | {"frequency": 5.0, "quick": True})))
+    assert changed.run["frequency_hz"] == 5.0 and changed.run["quick"]
+    assert changed.run["cycles"] == 3 and changed.scene.friction == 0.3   # the rest: the file's
+    assert changed.sampling == Sampling.for_mode(True)
 
 
 @pytest.mark.parametrize("args, words", [
@@ -77,6 +104,26 @@ def test_auto_runs_the_choosers_fidelity(tmp_path):
     assert summary["inputs"]["mesh_size_m"] == chosen.mesh_size_m
 
 
+@pytest.mark.parametrize("text, words", [
+    ("[scene\n", "not valid TOML"),
+    ("[scene]\ngap = 0.01\n", "unknown key 'gap' in [scene]"),
+    ("[run]\ncycles = -1\n", "[run] cycles = -1"),
+], ids=["malformed", "unknown-key", "bad-value"])
+def test_bad_scene_file_exits_2_with_one_line(tmp_path, text, words):
+    path = tmp_path / "scene.toml"
+    path.write_text(text)
+    result = run_cli(str(path), "--out", str(tmp_path / "run"))
+    assert result.returncode == 2
+    one_error_line(result, words)
+    assert not (tmp_path / "run").exists()
+
+
+def test_missing_scene_file_exits_2(tmp_path):
+    result = run_cli(str(tmp_path / "nowhere.toml"), "--out", str(tmp_path / "run"))
+    assert result.returncode == 2
+    one_error_line(result, "nowhere.toml' is not there")
+
+
 def test_missing_out_exits_2():
     result = run_cli("--quick")
     assert result.returncode == 2
@@ -86,8 +133,9 @@ def test_missing_out_exits_2():
 def test_unwritable_out_exits_2(tmp_path):
     blocker = tmp_path / "a_file"
     blocker.write_text("")
-    for out in ("/proc/no_such_dir/run", str(blocker / "run")):
-        result = run_cli("--quick", "--out", out)
+    paper = str(PAPER_SCENE_FILE)
+    for args in (["--quick", "--out", "/proc/no_such_dir/run"], [paper, "--out", str(blocker)]):
+        result = run_cli(*args)
         assert result.returncode == 2
         one_error_line(result, "out_dir")
 
@@ -96,7 +144,7 @@ def test_numerical_failure_exits_3_naming_time_and_element(tmp_path, monkeypatch
     # a real failure: at ten times Earth's gravity the settle inverts a cushion element
     heavy = replace(PaperScene(), gravity_m_s2=100.0)
     real = run_module.run_case
-    monkeypatch.setattr(run_module, "run_case", lambda **kw: real(scene=heavy, **kw))
+    monkeypatch.setattr(run_module, "run_case", lambda **kw: real(**(kw | {"scene": heavy})))
     code = main(["run", "--quick", "--cycles", "0", "--no-progress", "--out", str(tmp_path)])
     assert code == 3
     line = capsys.readouterr().err.strip()

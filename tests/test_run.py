@@ -24,6 +24,7 @@ from seatfem.study.fidelity import Fidelity
 from seatfem.study.outputs import HISTORY_COLUMNS, SENSOR_COLUMNS, read_history
 from seatfem.study.run import run_case
 from seatfem.study.run_inputs import Options, Sampling, prepare_inputs, sampling_of
+from seatfem.study.scene_file import load_scene_file
 from seatfem.study.strain_watch import StrainRangeWatch
 
 #: A quick case: coarse mesh, 20 outputs and 4 chunks a cycle, 2 cycles at 50 Hz.
@@ -142,9 +143,11 @@ def test_resume_after_interrupt_gives_the_same_result(reference, tmp_path, stop_
 
 
 def test_resume_with_other_inputs_is_refused(reference):
+    scene_file = (reference.out_dir / "scene.toml").read_text()
     with pytest.raises(InputError, match="cycles = 3 .*cycles = 2"):
         run_case(out_dir=reference.out_dir, resume=True, **(CASE | {"cycles": 3}))
     assert (reference.out_dir / CHECKPOINT_NAME).exists()
+    assert (reference.out_dir / "scene.toml").read_text() == scene_file     # left as it was
 
 
 def test_resume_of_a_finished_run_rewrites_the_same_outputs(reference, tmp_path):
@@ -184,6 +187,19 @@ def test_implicit_matches_explicit_amplitude(tmp_path):
     vibration = implicit["step_sizes"]["vibration"]
     assert 20 <= vibration["increments"] <= 22
     assert vibration["max_s"] == pytest.approx(1.0 / (20.0 * 20), rel=1e-12)
+
+
+def test_scene_file_of_the_run_gives_its_inputs(reference):
+    # scene.toml in the run's directory reads back to exactly the inputs the run recorded
+    written = load_scene_file(reference.out_dir / "scene.toml")
+    run = written.run_kwargs()
+    options = Options(**{k: run.pop(k) for k in ("integrator", "increments_per_cycle",
+                                                 "element", "penalty_scale", "prony",
+                                                 "moduli", "accuracy_target")})
+    _, inputs, _ = prepare_inputs(run["scene"], run["cushion"], run["frequency_hz"],
+                                  run["cycles"], None, run["mesh_size"], options, run["quick"],
+                                  run["sampling"])
+    assert inputs == reference.summary["inputs"] | {"scene": reference.summary["scene"]}
 
 
 def test_options_are_recorded(reference):

@@ -1,4 +1,10 @@
-"""``seatfem run``: one case of the study — settle, then N cycles of base motion."""
+"""``seatfem run [SCENE.toml]``: one case of the study — settle, then N cycles of base motion.
+
+Without a scene file the run takes the defaults of :mod:`seatfem.study.scene_file` (the
+paper's scene, SAF 6060, 20 Hz, 50 cycles, central differences); options given on the command
+line override the file's keys. Every run writes the inputs it resolved to as ``scene.toml``
+into ``--out``, so ``seatfem run DIR/scene.toml --out DIR2`` repeats it.
+"""
 
 from __future__ import annotations
 
@@ -6,39 +12,62 @@ import signal
 import sys
 import warnings
 
-#: Cycles of a ``run`` without ``--cycles``: the study's 50, or 2 with ``--quick``.
-RUN_CYCLES, QUICK_CYCLES = 50, 2
+#: Options that set a key of the scene file: (dest, table, key).
+FILE_KEYS = (("cushion", "materials", "cushion"), ("frequency", "run", "frequency_hz"),
+             ("cycles", "run", "cycles"), ("settle", "run", "settle_time_s"),
+             ("mesh_size", "run", "mesh_size_m"), ("integrator", "run", "integrator"),
+             ("increments_per_cycle", "run", "increments_per_cycle"),
+             ("element", "run", "element"), ("accuracy", "run", "accuracy_target"))
 
 
 def add_parser(sub) -> None:
     """Declare ``run`` on the subparsers ``sub``."""
     run = sub.add_parser("run", help="one case: settle, then cycles of base motion")
-    run.add_argument("--cushion", default="saf6060",
-                     help="saf6060 (default), elastic15000 or elastic20000")
-    run.add_argument("--frequency", type=float, default=20.0, help="base frequency, Hz (20)")
-    run.add_argument("--cycles", type=int, default=None,
-                     help=f"cycles after the settle ({RUN_CYCLES}; {QUICK_CYCLES} with --quick; "
+    run.add_argument("scene", nargs="?", default=None,
+                     help="scene file (TOML); the options below override its keys")
+    run.add_argument("--cushion", help="saf6060 (default), elastic15000 or elastic20000")
+    run.add_argument("--frequency", type=float, help="base frequency, Hz (20)")
+    run.add_argument("--cycles", type=int,
+                     help="cycles after the settle (the scene's n_cycles, 50; 2 with --quick; "
                           "0: settle only)")
-    run.add_argument("--settle", type=float, default=None, help="settle time, s (15)")
-    run.add_argument("--mesh-size", type=float, default=None,
-                     help="far-field element size, m (0.012; 0.03 with --quick)")
-    run.add_argument("--integrator", default="explicit", choices=("auto", "explicit", "implicit"),
+    run.add_argument("--settle", type=float, help="settle time, s (15)")
+    run.add_argument("--mesh-size", type=float,
+                     help="far-field element size, m (0.012; 0.03 with --quick; the chooser's "
+                          "with --integrator auto)")
+    run.add_argument("--integrator", choices=("auto", "explicit", "implicit"),
                      help="explicit: central differences (default); implicit: HHT-alpha; "
                           "auto: the integrator, mesh size and increments that reach --accuracy "
                           "at the least cost")
-    run.add_argument("--increments-per-cycle", type=int, default=None,
+    run.add_argument("--increments-per-cycle", type=int,
                      help="implicit: HHT increments per period (default: one per output); "
                           "more than the outputs are rounded up to a multiple of them, fewer "
                           "record one output per increment")
-    run.add_argument("--element", default="quad", choices=("quad", "tri"),
+    run.add_argument("--element", choices=("quad", "tri"),
                      help="quad: Quad4R on quadrilaterals (default); tri: Tri3 on triangles")
-    run.add_argument("--accuracy", type=float, default=0.02,
+    run.add_argument("--accuracy", type=float,
                      help="auto: relative error on the pressure at B to aim at (0.02)")
     run.add_argument("--quick", action="store_true", help="coarse mesh, few cycles and outputs")
     run.add_argument("--resume", action="store_true", help="go on from the checkpoint in --out")
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
     run.add_argument("--out", required=True, help="output directory")
     run.set_defaults(func=run_one)
+
+
+def resolve(args):
+    """The :class:`~seatfem.study.scene_file.SceneFile` of the file and the options (checked)."""
+    from seatfem.study.scene_file import read_scene_tables, scene_file_from
+
+    tables = read_scene_tables(args.scene) if args.scene else {}
+    given = [(table, key, getattr(args, dest)) for dest, table, key in FILE_KEYS
+             if getattr(args, dest) is not None]
+    if args.quick:
+        given.append(("run", "quick", True))
+    for table, key, value in given:
+        tables.setdefault(table, {})[key] = value
+    where = args.scene or "command line"
+    if args.scene and given:
+        where += " with the command-line options"
+    return scene_file_from(tables, where)
 
 
 def terminated(signum, frame):
@@ -55,17 +84,13 @@ def run_one(args) -> int:
     """Run the case; print one line with the settled and vibrating pressure at B."""
     from seatfem.study.run import run_case
 
-    cycles = args.cycles if args.cycles is not None else (QUICK_CYCLES if args.quick else RUN_CYCLES)
+    scene_file = resolve(args)
     shown = warnings.showwarning
     previous = signal.signal(signal.SIGTERM, terminated)   # a kill writes the rows so far too
     try:
         warnings.showwarning = one_line_warning
-        result = run_case(cushion=args.cushion, frequency_hz=args.frequency, cycles=cycles,
-                          settle_time=args.settle, mesh_size=args.mesh_size,
-                          integrator=args.integrator, out_dir=args.out, quick=args.quick,
-                          resume=args.resume, progress=not args.no_progress,
-                          increments_per_cycle=args.increments_per_cycle, element=args.element,
-                          accuracy_target=args.accuracy)
+        result = run_case(**scene_file.run_kwargs(), out_dir=args.out, resume=args.resume,
+                          progress=not args.no_progress)
     except KeyboardInterrupt:
         print(f"seatfem: interrupted: run again with --resume to go on from the last checkpoint "
               f"in {args.out}", file=sys.stderr)

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 import signal
+import textwrap
 import threading
 import time as clock
 from contextlib import contextmanager
@@ -29,14 +30,19 @@ from seatfem.integrators.solution import SolutionState
 from seatfem.scene import PaperScene
 from seatfem.study.checkpoint import Checkpoint, load_checkpoint, save_checkpoint
 from seatfem.study.cushions import Cushion
-from seatfem.study.outputs import FrameWriter, history_row, remove_temporaries, write_summary
+from seatfem.study.outputs import (FrameWriter, atomic_write_text, history_row,
+                                   remove_temporaries, write_summary)
 from seatfem.study.run_inputs import Options, Sampling, prepare_inputs, sampling_of
 from seatfem.study.run_summary import run_summary
+from seatfem.study.scene_file import scene_file_text
 from seatfem.study.seat_model import build_seat_model
 from seatfem.study.sensors import SeatSensors
 from seatfem.study.settle import settle
 from seatfem.study.strain_watch import StrainRangeWatch
 from seatfem.study.vibration import Vibration, drive_start, seat_field_frame
+
+#: The resolved scene file every run writes into its directory.
+SCENE_FILE_NAME = "scene.toml"
 
 
 @dataclass
@@ -113,8 +119,8 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
         Central differences, HHT-α, or the choice of
         :func:`~seatfem.study.fidelity.choose_fidelity` for ``accuracy_target``.
     out_dir : str or Path
-        Where ``history.csv``, ``summary.json``, ``fields.pvd``, ``fields/`` and
-        ``checkpoint.pkl`` go (created).
+        Where ``scene.toml`` (the resolved inputs as a scene file), ``history.csv``,
+        ``summary.json``, ``fields.pvd``, ``fields/`` and ``checkpoint.pkl`` go (created).
     quick : bool
         Coarse mesh and fewer outputs and frames (:meth:`Sampling.for_mode`).
     resume : bool
@@ -167,7 +173,8 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
     sampling = sampling_of(inputs)
     out = _open_directory(out_dir)
     started = clock.perf_counter()
-    checkpoint = load_checkpoint(out, inputs) if resume else None
+    checkpoint = load_checkpoint(out, inputs) if resume else None      # refused: nothing written
+    atomic_write_text(out / SCENE_FILE_NAME, resolved_scene_text(scene, inputs, options, fidelity))
     with _signal_handlers_kept():
         seat = build_seat_model(scene, inputs["cushion"], frequency_hz=inputs["frequency_hz"],
                                 mesh_size=inputs["mesh_size_m"], element=options.element,
@@ -191,6 +198,19 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
     summary["warnings"] = runner.checkpoint.warnings
     write_summary(out / "summary.json", summary)
     return RunResult(out, summary, runner.rows, final, resumed)
+
+
+def resolved_scene_text(scene, inputs: dict, options: Options, fidelity: dict) -> str:
+    """The scene file of a run as it was resolved: the integrator, mesh size, increments and
+    sampling it uses (not "auto"), so ``seatfem run DIR/scene.toml`` repeats it exactly."""
+    run = {key: inputs[key] for key in ("cushion", "frequency_hz", "cycles", "element",
+                                        "integrator", "increments_per_cycle", "penalty_scale",
+                                        "prony", "moduli", "quick")}
+    run |= {"mesh_size": inputs["mesh_size_m"], "accuracy_target": options.accuracy_target}
+    header = textwrap.wrap(f"The inputs of a seatfem run, resolved. Integrator requested: "
+                           f"{fidelity['requested']}; used: {inputs['integrator']} "
+                           f"({fidelity['reason']}).", 95)
+    return scene_file_text(scene, run, sampling_of(inputs), header="\n".join(header))
 
 
 def _settled_checkpoint(seat, sensors, inputs, out, progress, started) -> Checkpoint:

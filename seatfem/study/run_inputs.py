@@ -195,6 +195,7 @@ def prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time, mesh_size,
     if settle_time is not None:
         scene = replace(scene, settle_time_s=check_range("settle_time", settle_time, 0.0,
                                                          low_open=True))
+    scene = replace(scene, moduli=options.moduli)      # the convention the materials use
     if mesh_size is not None:
         mesh_size = check_mesh_size(scene, mesh_size)
     fidelity = resolve_fidelity(options, frequency_hz, cushion, mesh_size, quick)
