@@ -5,9 +5,11 @@ into a cushion (Quad4R, SAF 6060 hyperfoam + Prony, ``saf6060()``) through penal
 with friction; cushion base fixed. Half the elements in each part. For each size the run first
 settles 100 increments into contact (past the chatter of the first impact), then times runs
 of ``--increments`` and of twice as many increments of ``CentralDifference`` (stable step
-re-estimated every 100 increments): their difference is the cost of that many increments without the start-up of a run. It reports µs per
-element-cycle; a least-squares fit of ``log(time per increment)`` on ``log(n_elements)`` gives
-the growth exponent. The breakdown times each part of the increment alone at the state reached
+re-estimated every 100 increments): their difference is the cost of that many increments
+without the start-up of a run. It reports µs per element-cycle; a least-squares fit of
+``log(time per increment)`` on ``log(n_elements)`` gives the growth exponent, and a
+straight-line fit ``time = a + b · n`` separates the fixed cost of an increment from the cost
+per element. The breakdown times each part of the increment alone at the state reached
 (median of repeats): material calls, the rest of the bodies, contact, the model's reduction to
 generalised dofs and its loads; the stable-step estimates and the integrator's own vector work
 are measured inside a run, by timing every call the integrator makes to the model and taking
@@ -263,11 +265,19 @@ def main() -> None:
     large = n >= 10000
     exponent_large = (float(np.polyfit(np.log(n[large]), np.log(t[large]), 1)[0])
                       if large.sum() > 1 else float("nan"))
+    # time per increment = a + b n: a is the fixed cost of an increment (Python calls, small
+    # arrays: contact search, loads, bookkeeping), b the cost per element
+    fixed, per_element = (np.polyfit(n, t, 1)[::-1] if len(rows) > 1 else (float("nan"),) * 2)
     print(f"growth exponent (time per increment ~ n^k): k = {exponent:.3f} over all sizes, "
           f"{exponent_large:.3f} from 10k elements up (the fixed per-call cost of small models "
           "pulls the first below 1)")
+    print(f"linear fit: time per increment = {1e3 * fixed:.3f} ms + {1e6 * per_element:.3f} µs × "
+          f"n_elements (the fixed part is {100 * fixed / t[0]:.0f} % of the smallest size's "
+          "increment)")
     summary = {"growth_exponent": exponent, "growth_exponent_from_10k": exponent_large,
-               "tuned_malloc": bool(args.tuned_malloc)}
+               "fixed_ms_per_increment": 1e3 * float(fixed),
+               "us_per_element_cycle_fitted": 1e6 * float(per_element),
+               "tuned_malloc": bool(args.tuned_malloc), "load_average_1min": os.getloadavg()[0]}
     for r in rows:
         tag = f"n{r['n_elements']}"
         summary.update({f"{key}_{tag}": value for key, value in r.items() if key != "n_elements"})
