@@ -4,6 +4,10 @@ Each entry of :data:`FIGURES` is a :class:`FigureGroup`: the files one plain fun
 ``make(out_dir, quick) -> list[Path]`` writes, each with one line on what it shows. Renders that
 need OpenGL are skipped with one clear message where the machine has none; the other figures
 are still written.
+
+The study figures (paper Figs. 4–7, the energy account, the settled pressure profile) are drawn
+from a study run with :func:`~seatfem.study.sweep.run_study` into :func:`study_directory`,
+which is kept between calls: a rerun skips the finished cases and only draws again.
 """
 
 from __future__ import annotations
@@ -56,6 +60,77 @@ def _cycle(out: Path, quick: bool) -> list:
     return [cycle_animation(out, quick)]
 
 
+#: Frequencies of the small study ``seatfem figures --quick`` runs (2 cycles each, coarse mesh).
+QUICK_STUDY_FREQUENCIES_HZ = (1.0, 20.0)
+
+
+def study_directory(quick: bool) -> Path:
+    """Where ``seatfem figures`` keeps its study runs (kept between calls, so finished cases
+    are skipped): the study's ``FIGURES_STUDY_DIR``, with ``_quick`` appended for the quick
+    study."""
+    from seatfem.study.sweep import FIGURES_STUDY_DIR
+
+    return Path(f"{FIGURES_STUDY_DIR}_quick") if quick else Path(FIGURES_STUDY_DIR)
+
+
+def draw_study(study_dir: Path, out: Path) -> list:
+    """Every study and run figure from the study directory ``study_dir``, and ``claims.md``
+    copied next to them; returns the written paths (in :data:`STUDY_ENTRIES` order)."""
+    import shutil
+
+    from seatfem.study.cushions import Cushion
+    from seatfem.viz.run_figures import run_energies, settled_pressure_profile
+    from seatfem.viz.study_fields import mises_fields
+    from seatfem.viz.study_figures import (max_pressure_bars, max_pressure_vs_frequency,
+                                           pressure_b_time)
+    from seatfem.viz.study_runs import load_study
+
+    study = load_study(study_dir)
+    paths = [max_pressure_bars(study, out / "study_max_pressure_20hz.png").path,
+             mises_fields(study, out / "study_mises_20hz.png").path,
+             max_pressure_vs_frequency(study, out / "study_pressure_vs_frequency.png").path,
+             pressure_b_time(study, out / "study_pressure_B_time.png").path]
+    saf = study.get(Cushion.SAF6060, 20.0)
+    if saf is not None:
+        paths.append(run_energies(saf.directory, out / "run_energies_saf6060_20hz.png").path)
+    else:
+        print("seatfem: skipped run_energies_saf6060_20hz.png: no finished SAF 6060 20 Hz case",
+              file=sys.stderr)
+    settled = [c for c in (study.get(k, 20.0) for k in Cushion) if c is not None]
+    paths.append(settled_pressure_profile(settled, out / "settled_pressure_profile.png",
+                                          missing=study.missing(tuple(Cushion), [20.0])).path)
+    paths.append(Path(shutil.copyfile(study_dir / "claims.md", out / "claims.md")))
+    return paths
+
+
+def _study(out: Path, quick: bool) -> list:
+    from seatfem.study.sweep import run_study, study_cases
+
+    cases = study_cases(frequencies=QUICK_STUDY_FREQUENCIES_HZ) if quick else None
+    run_study(study_directory(quick), cases, quick=quick, workers=2)
+    return draw_study(study_directory(quick), out)
+
+
+STUDY_ENTRIES = (
+    ("study_max_pressure_20hz.png", "paper Fig. 4: largest contact pressure at A, B, C during the "
+     "20 Hz vibration, three cushions as grouped bars, settled levels as ticks (matplotlib; "
+     "fidelity in the caption)"),
+    ("study_mises_20hz.png", "paper Fig. 5: von Mises stress of the three cushions at 20 Hz, at the "
+     "peak of the pressure at B in the last cycle, whole scene and IT zoom on one kPa scale "
+     "(99th percentile, cells above in pink)"),
+    ("study_pressure_vs_frequency.png", "paper Fig. 6: largest pressure at B, largest over A/B/C "
+     "and the amplitude at B against frequency (log axis), three cushions; missing cases are gaps "
+     "named in the caption"),
+    ("study_pressure_B_time.png", "paper Fig. 7: pressure at B against time over the last 3 cycles, "
+     "one panel per frequency, three cushions, settled levels dashed"),
+    ("run_energies_saf6060_20hz.png", "energy account (kinetic, internal work, external and base "
+     "work), balance error and the time step (log axis) against time, SAF 6060 at 20 Hz"),
+    ("settled_pressure_profile.png", "contact pressure along the cushion top at the settled state, "
+     "three cushions on one axes, sensor windows A/B/C and the sensor readings marked"),
+    ("claims.md", "the paper's five claims checked against the study (copied from the study "
+     "directory's claims.md)"),
+)
+
 _CUSHIONS = (("saf6060", "SAF 6060"), ("elastic15000", "Elastic 15000"), ("elastic20000", "Elastic 20000"))
 
 FIGURES = (
@@ -77,6 +152,8 @@ FIGURES = (
                          "three cushions") for key, label in _CUSHIONS), _settled),
     FigureGroup((("vibration_saf6060_20hz.gif", "one 20 Hz vibration cycle from the settled state on "
                   "SAF 6060: von Mises beside the A/B/C pressures with a moving time cursor"),), _cycle),
+    FigureGroup(STUDY_ENTRIES, _study),
+    # --- speed-versus-accuracy figures: the lead adds their FigureGroup here ---
 )
 
 

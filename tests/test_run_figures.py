@@ -1,11 +1,12 @@
-"""Figures of single runs (energies and step size, settled pressure profile), on the tiny study
-of ``test_study_figures``."""
+"""Figures of single runs (energies and step size, settled pressure profile) and the
+``seatfem figures`` study group, on the tiny study of ``test_study_figures``."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
+from seatfem import figures
 from seatfem.errors import InputError
 from seatfem.scene import PaperScene
 from seatfem.study.cushions import Cushion
@@ -68,3 +69,11 @@ def test_settled_profile_without_cases(tmp_path):
     assert_picture(result.path, (800, 400))
     assert result.missing == ["saf6060_20hz (failed)"]
 
+
+def test_draw_study_writes_every_entry(tiny_study, tmp_path):
+    paths = figures.draw_study(tiny_study.directory, tmp_path)
+    names = [p.name for p in paths]
+    assert names == [name for name, _ in figures.STUDY_ENTRIES]
+    assert (tmp_path / "claims.md").read_text() == (tiny_study.directory / "claims.md").read_text()
+    index = figures.write_index(tmp_path, quick=True).read_text()
+    assert all(f"`{name}`" in index for name in names)

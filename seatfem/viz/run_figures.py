@@ -93,6 +93,8 @@ def run_energies(run_dir: str | Path, path: str | Path,
                f"Steps over the vibration: {summary['step_sizes']['vibration']['min_s']:.3g} to "
                f"{summary['step_sizes']['vibration']['max_s']:.3g} s "
                f"({summary['step_sizes']['vibration']['increments']} increments).")
+    if inputs["integrator"] == "implicit":
+        caption += " HHT-α (α = −0.05) damps numerically, so its balance drifts below zero."
     return FigureResult(save(fig, path, caption), data)
 
 
