@@ -29,6 +29,9 @@ from seatfem.study import Cushion, build_seat_model
 from seatfem.study.sensors import SeatSensors
 from seatfem.study.settle import settle
 from seatfem.verification import seat as verify_seat
+from seatfem.viz.fields import render_field
+from seatfem.viz.frame import seat_frame
+from seatfem.viz.offscreen import render_problem
 
 QUICK = os.environ.get("SEATFEM_QUICK") == "1"
 MESH_SIZE = 0.03 if QUICK else None      # None: the scene's default far-field size, 0.012 m
@@ -122,8 +125,8 @@ print(f"stable step {dt:.3g} s → {scene.settle_time_s / (0.9 * dt):,.0f} expli
       f"{scene.settle_time_s:g} s of settle")
 
 # On the default mesh the step starts near 3e-5 s and shrinks as the foam is compressed: more
-# than half a million increments, over an hour of wall time. `seatfem.study.settle.settle` instead reaches the same equilibrium by a chain of
-# static solves, none of them singular:
+# than half a million increments, over an hour of wall time. `seatfem.study.settle.settle`
+# instead reaches the same equilibrium by a chain of static solves, none of them singular:
 #
 # 1. **hold and lower** — the IT and the femur are held in y and moved down through the gap into
 #    the cushion. After each increment the force the holds carry, $S$, says how much of the
@@ -136,7 +139,10 @@ print(f"stable step {dt:.3g} s → {scene.settle_time_s / (0.9 * dt):,.0f} expli
 #
 # The end is an equilibrium at rest. Without friction it is *the* equilibrium, the one the
 # explicit drop reaches too (checked on a coarse mesh to 2e-5 in every sensor,
-# `bench/seat_settle_reference.py`); with friction the end state depends a little on the path.
+# `bench/seat_settle_reference.py`). With friction the end state depends on the path: a
+# bouncing drop lets the contact slip back and forth, a steady lowering does not, and the
+# pressure under the IT of the two can differ by several per cent on the foam and by more on the
+# elastic cushions. The quasi-static path is the slow limit of sitting down.
 
 # +
 def settled(seat):
@@ -156,6 +162,11 @@ for stage in state.stages:
           f"{stage.increments:3d} increments, {stage.iterations:3d} Newton iterations")
 # -
 
+# The holds went down some 50 mm: through the 10 mm gap and about 40 mm into the foam before
+# the cushion carried the weight; the release and the 15 s of sitting added the rest of the
+# IT's sink (see its displacement below) as the Prony terms relaxed and the foam crept. Most of the Newton iterations are spent while
+# lowering, where the contact zone grows and the friction switches between stick and slip.
+
 # ## 4. The settled fields
 #
 # `seatfem.viz.frame.seat_frame` collects the fields of a state (von Mises stress per cell,
@@ -163,10 +174,6 @@ for stage in state.stages:
 # `seatfem.viz.fields.render_field` draws one on the deformed mesh, off-screen, to a PNG.
 
 # +
-from seatfem.viz.fields import render_field
-from seatfem.viz.frame import seat_frame
-from seatfem.viz.offscreen import render_problem
-
 frame = seat_frame(seat, state, title="SAF 6060, settled")
 problem = render_problem()
 if problem is None:

@@ -81,6 +81,14 @@ summaries = {(o.case.cushion.value, float(o.case.frequency_hz)): o.summary
              for o in outcomes if o.summary is not None}
 # -
 
+# Ask for the same cases with the same inputs again and nothing runs: every case is found
+# finished and skipped (this is what makes the full study instant the second time).
+
+if QUICK:
+    again = run_study(study_dir, [Case(Cushion.SAF6060, 1.0)], quick=True, cycles=2,
+                      integrator="implicit", progress=False)
+    print([(o.case.name, o.status, f"{o.wall_s:.1f} s") for o in again.outcomes])
+
 # ## 2. Reading a case
 #
 # Each case directory holds `summary.json` (inputs, the settled sensors, peaks, the amplitude
