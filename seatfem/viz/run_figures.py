@@ -95,6 +95,9 @@ def run_energies(run_dir: str | Path, path: str | Path,
                f"({summary['step_sizes']['vibration']['increments']} increments).")
     if inputs["integrator"] == "implicit":
         caption += " HHT-α (α = −0.05) damps numerically, so its balance drifts below zero."
+    else:
+        caption += (" The error steps where a chunk's last increment is cut short: the central-"
+                    "difference balance is exact only at a constant step.")
     return FigureResult(save(fig, path, caption), data)
 
 
@@ -157,7 +160,7 @@ def settled_pressure_profile(cases: list[StudyCase], path: str | Path, missing=(
     ax.set_ylim(bottom=0.0)
     ax.grid(alpha=0.3)
     if cases:
-        ax.legend(loc="upper right")
+        ax.legend(loc="center right")
     meshes = sorted({f"{1e3 * c.summary['inputs']['mesh_size_m']:g} mm" for c in cases})
     caption = "Settled state, before the vibration: nodal pressures of the cushion-top nodes."
     if cases:

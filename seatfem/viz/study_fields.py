@@ -126,7 +126,7 @@ def _mm_ticks(ax) -> None:
 
 
 def mises_fields(study: StudyRuns, path: str | Path, frequency_hz: float = 20.0,
-                 size_px: tuple[int, int] = (1500, 900)) -> FigureResult:
+                 size_px: tuple[int, int] = (1500, 820)) -> FigureResult:
     """Fig. 5: von Mises stress at the peak of the pressure at B in the last cycle, the three
     cushions side by side (top: whole scene, bottom: the IT region), one colour scale (kPa).
 
