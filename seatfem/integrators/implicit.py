@@ -52,6 +52,15 @@ class ImplicitIntegrator:
         Sparse solver for the Newton corrections (default SuperLU).
     line_search : bool
         Newton's energy line search.
+    start_from : {"previous", "extrapolated"}
+        Newton's first iterate: the displacements of the last converged increment (with the
+        prescribed dofs at their new values; default), or the constant-acceleration
+        extrapolation ``q + Δt q̇ + ½Δt² q̈``. Only the number of iterations differs. With
+        frictional contact the extrapolation is the worse start: it slides every slave node
+        along the master by far more than the elastic slip ``μF_N/k_T``, so Newton begins
+        with nearly every pair slipping, each in a direction of its own, while the solution
+        mostly sticks (the seat at 1 Hz: about 8 iterations per increment and repeated cuts,
+        against under 4 from the previous displacements).
     """
 
     step_control: StepControl = field(default_factory=StepControl)
@@ -59,6 +68,7 @@ class ImplicitIntegrator:
     max_iterations: int = 20
     solver: LinearSolver | None = None
     line_search: bool = True
+    start_from: str = "previous"
 
     #: weight of the inertia term (1 for dynamics, 0 quasi-static)
     inertia: float = field(default=1.0, init=False, repr=False)
@@ -66,6 +76,9 @@ class ImplicitIntegrator:
     def __post_init__(self):
         check_range("force_tol", self.force_tol, 0.0, low_open=True)
         check_range("max_iterations", self.max_iterations, 1)
+        if self.start_from not in ("previous", "extrapolated"):
+            raise InputError(f"start_from = {self.start_from!r} is not allowed: must be "
+                             "'previous' or 'extrapolated'")
 
     # -- kinematics, supplied by the schemes ---------------------------------------------------
     @property
@@ -79,7 +92,10 @@ class ImplicitIntegrator:
         raise NotImplementedError
 
     def predictor(self, start: SolutionState, dt: float) -> np.ndarray:
-        """First guess of ``q^(n+1)`` ``(n_dof,)``: constant acceleration."""
+        """First guess of ``q^(n+1)`` ``(n_dof,)``: ``q^n``, or the constant-acceleration
+        extrapolation (see ``start_from``)."""
+        if self.start_from == "previous":
+            return start.q.copy()
         return start.q + dt * start.qdot + (0.5 * dt * dt) * start.qddot
 
     # -- one increment ---------------------------------------------------------------------
@@ -161,6 +177,7 @@ class ImplicitIntegrator:
         forces = (f_int, system.external_force(start.q, start.time))
         control = self.step_control
         dt = control.first(t_end - start.time)
+        ceiling = np.inf   # the size the run had when a retreat began: it grows back up to it
         state, origin, next_output = start, start.time, start.time + interval
         while state.time < t_end:
             remaining = t_end - state.time
@@ -168,6 +185,7 @@ class ImplicitIntegrator:
             h = remaining if remaining <= dt * (1 + 1e-9) else min(dt, 0.5 * remaining)
             attempt = self.increment(system, state, h, mass, forces)
             if attempt is None:
+                ceiling = h if ceiling == np.inf else ceiling
                 dt = control.after_failure(h)
                 if dt < control.minimum:
                     raise NumericalFailure(f"increment cut below the minimum {control.minimum:.3g}"
@@ -175,7 +193,9 @@ class ImplicitIntegrator:
                                            step=state.increment + 1)
                 continue
             state, forces, iterations = attempt
-            dt = control.after_success(h, iterations)
+            dt = control.after_success(h, iterations, ceiling)
+            if dt >= ceiling:
+                ceiling = np.inf
             if on_progress is not None:
                 on_progress(state.time, h)
             if state.time >= next_output - 1e-9 * h or state.time >= t_end:

@@ -27,7 +27,9 @@ class QuasiStatic(ImplicitIntegrator):
     inertia: float = field(default=0.0, init=False, repr=False)
 
     def predictor(self, start: SolutionState, dt: float) -> np.ndarray:
-        """Constant velocity: ``q^n + Δt v^n``."""
+        """``q^n``, or the constant-velocity extrapolation ``q^n + Δt v^n`` (``start_from``)."""
+        if self.start_from == "previous":
+            return start.q.copy()
         return start.q + dt * start.qdot
 
     def kinematics(self, start: SolutionState, q: np.ndarray, dt: float):

@@ -5,9 +5,17 @@ one that needs more than ``hard_iterations`` makes the next one shrink by ``cut`
 not converge (or meets an inverted element) is retried with the step times ``cut``. Below
 ``minimum`` the run stops with :class:`~seatfem.errors.NumericalFailure`.
 
+A cut is a local retreat, not a new normal: after a failure the integrator remembers the
+increment that failed first (``ceiling``, the size the run had before the retreat), and every increment that converges in at most
+``hard_iterations`` grows the next one by ``grow`` back up to it, however many iterations it
+took. Without this, a run whose increments typically need a few more than ``easy_iterations``
+would stay at the cut size for good.
+
 >>> control = StepControl(initial=0.1, maximum=0.2)
 >>> control.after_success(0.1, iterations=2), control.after_failure(0.1)
 (0.15000000000000002, 0.05)
+>>> control.after_success(0.05, iterations=7, ceiling=0.1)   # regrows after the cut
+0.07500000000000001
 """
 
 from __future__ import annotations
@@ -64,10 +72,16 @@ class StepControl:
         dt = 0.1 * duration if self.initial is None else self.initial
         return min(dt, self.maximum, duration)
 
-    def after_success(self, dt: float, iterations: int) -> float:
-        """Next increment after one of ``dt`` s that converged in ``iterations``."""
+    def after_success(self, dt: float, iterations: int, ceiling: float = math.inf) -> float:
+        """Next increment after one of ``dt`` s that converged in ``iterations``.
+
+        ``ceiling`` is the size before the current retreat (s; ``inf`` outside one): an increment
+        below it that converged in at most ``hard_iterations`` grows by ``grow``, up to it.
+        """
         if self.fixed:
             return min(dt * self.grow, self.initial)
+        if dt < ceiling and self.easy_iterations < iterations <= self.hard_iterations:
+            return min(max(dt * self.grow, self.minimum), ceiling, self.maximum)
         if iterations <= self.easy_iterations:
             dt *= self.grow
         elif iterations > self.hard_iterations:
