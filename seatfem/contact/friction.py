@@ -79,16 +79,32 @@ def pair_forces(kin: PairKinematics, normal_force: np.ndarray, result: FrictionR
 
 
 def pair_tangent(kin: PairKinematics, normal_force: np.ndarray, k_normal: np.ndarray,
-                 result: FrictionResult, k_tangent: np.ndarray, friction: float) -> np.ndarray:
-    """Consistent tangent ``∂f/∂q`` of :func:`pair_forces`, shape ``(p, 6, 6)``."""
+                 result: FrictionResult, k_tangent: np.ndarray, friction: float,
+                 slip_secant: np.ndarray | bool = False) -> np.ndarray:
+    """Tangent ``∂f/∂q`` of :func:`pair_forces`, shape ``(p, 6, 6)``.
+
+    Consistent, except for slipping pairs flagged in ``slip_secant`` (bool or ``(p,)``): there
+    the friction force keeps, besides ``μ sign ∇F_N``, the *secant* stiffness of the Coulomb
+    clamp ``ρ ∇F_T^trial`` with ``ρ = μF_N/|F_T^trial|`` ∈ (0, 1] (1 on the cone, so the
+    matrix is continuous across stick/slip). See :func:`reversed_slip`.
+    """
     outer = lambda a, b: a[:, :, None] * b[:, None, :]  # noqa: E731  (p,6)x(p,6) -> (p,6,6)
     L, F_T = kin.length, result.tangential_force
     c = -F_T / (k_tangent * L)
     T = L[:, None] * kin.d_xi + c[:, None] * kin.d_length
     d_normal = -k_normal[:, None] * kin.d_gap
     slip = result.slipping[:, None]
-    d_tangential = np.where(slip, (friction * np.sign(F_T))[:, None] * d_normal,
-                            -k_tangent[:, None] * T)
+    d_slip = (friction * np.sign(F_T))[:, None] * d_normal
+    secant = result.slipping & np.asarray(slip_secant, dtype=bool)
+    if np.any(secant):
+        # trial force and its derivative with the stick point of the increment's start
+        trial = F_T + np.sign(F_T) * k_tangent * result.slip_increment
+        safe = np.where(trial != 0.0, trial, 1.0)
+        c_trial = -trial / (k_tangent * L)
+        d_trial = -k_tangent[:, None] * (L[:, None] * kin.d_xi + c_trial[:, None] * kin.d_length)
+        rho = np.where(secant, F_T / safe, 0.0)
+        d_slip = d_slip + rho[:, None] * d_trial
+    d_tangential = np.where(slip, d_slip, -k_tangent[:, None] * T)
     d_tangential[result.fresh & ~result.slipping] = 0.0
     d_c = np.where(slip, -d_tangential / (k_tangent * L)[:, None]
                    + (F_T / (k_tangent * L ** 2))[:, None] * kin.d_length, kin.d_xi)
@@ -96,3 +112,21 @@ def pair_tangent(kin: PairKinematics, normal_force: np.ndarray, k_normal: np.nda
                  + outer(kin.d_length, d_c) + c[:, None, None] * kin.h_length)
     return (outer(kin.d_gap, d_normal) + normal_force[:, None, None] * kin.h_gap
             + outer(T, d_tangential) + F_T[:, None, None] * geometric)
+
+
+def reversed_slip(start_force: np.ndarray, tangential_force: np.ndarray) -> np.ndarray:
+    """Pairs whose friction force points against the one they had at the increment's start (p,).
+
+    Why it matters to Newton: a slipping pair has no tangential stiffness of its own
+    (``∇F_T = μ sign ∇F_N``), so a Newton correction from slip moves the slave node as if it
+    were free, by about ``μF_N/k_e`` (``k_e`` the tangential stiffness of the bodies behind
+    it). When the stick spring is stiffer than that, ``k_T > k_e``, the step jumps over the
+    whole stick band ``2μF_N/k_T`` into slip the other way, and from there back: the
+    iterates of a pair that should stick cycle slip+ ↔ slip−. A reversed pair is one such
+    jump; giving it the secant tangent of :func:`pair_tangent` lands the next correction
+    inside the stick band.
+
+    >>> reversed_slip(np.array([2.0, -1.0, 0.0]), np.array([-0.5, -0.5, 0.3])).tolist()
+    [True, False, False]
+    """
+    return np.sign(start_force) * np.sign(tangential_force) < 0.0

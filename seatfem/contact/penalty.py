@@ -33,7 +33,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from seatfem.contact.assembly import PairCollector, scatter_forces, scatter_matrix
-from seatfem.contact.friction import pair_forces, pair_tangent, return_mapping
+from seatfem.contact.friction import pair_forces, pair_tangent, return_mapping, reversed_slip
 from seatfem.contact.kinematics import segment_pair, unit_normals, vertex_pair
 from seatfem.contact.parameters import positive_per_node
 from seatfem.contact.search import SegmentSearch, closest_segment
@@ -88,12 +88,20 @@ class PenaltyContact:
     warn_penetration : bool
         Warn (:class:`PenetrationWarning`, once per node) when a penetration exceeds half the
         slave element size.
+    slip_tangent : {"reversed", "consistent", "secant"}
+        The friction part of :meth:`tangent` for slipping pairs (the forces, hence the
+        converged solution, are the same): the consistent derivative; the secant stiffness of
+        the Coulomb clamp for every slipping pair; or (default) the secant only for pairs that
+        slip against their tangential force at the start of the increment
+        (:func:`~seatfem.contact.friction.reversed_slip`), which stops Newton's slip+ ↔ slip−
+        cycles and keeps quadratic convergence elsewhere.
     """
 
     def __init__(self, slave_nodes, master_edges, reference_points, thickness: float, penalty,
                  friction: float = 0.5, *, tangential_penalty=None, slave_edges=None, tributary=None,
                  search_distance: float | None = None, reuse_distance: float | None = None,
-                 end_extension: float = 0.01, damping=0.0, warn_penetration: bool = True):
+                 end_extension: float = 0.01, damping=0.0, warn_penetration: bool = True,
+                 slip_tangent: str = "reversed"):
         points = np.asarray(reference_points, dtype=float)
         self.slave_nodes = np.asarray(slave_nodes, dtype=np.int64).ravel()
         if self.slave_nodes.size == 0:
@@ -139,6 +147,10 @@ class PenaltyContact:
         self.search = SegmentSearch(self.master_edges, self.slave_nodes, self.search_distance, reuse)
         self.end_extension = check_range("end_extension", end_extension, 0.0, 0.5)
         self.warn_penetration = bool(warn_penetration)
+        if slip_tangent not in ("consistent", "secant", "reversed"):
+            raise InputError(f"slip_tangent = {slip_tangent!r} is not allowed: must be "
+                             "'consistent', 'secant' or 'reversed'")
+        self.slip_tangent = slip_tangent
         self._warned: set[int] = set()
 
     # -- public interface ---------------------------------------------------------------------
@@ -262,8 +274,8 @@ class PenaltyContact:
         out.dissipation[j] += np.abs(result.tangential_force) * result.slip_increment
         closing = np.where(np.isfinite(state.gap[j]), state.gap[j] - kin.gap, 0.0)
         out.damping_work[j] += damping_force * closing
-        blocks = (pair_tangent(kin, fn, k_eff, result, self.k_tangent[j], self.friction)
-                  if with_tangent else None)
+        blocks = (pair_tangent(kin, fn, k_eff, result, self.k_tangent[j], self.friction,
+                               self._secant_pairs(state, j, result)) if with_tangent else None)
         out.add(j, np.column_stack([self.slave_nodes[j], self.master_edges[seg[j]]]), f6, blocks)
 
     def _vertex_pairs(self, x, dt, state, v, seg, at_start, neighbour, out, with_tangent):
@@ -289,6 +301,14 @@ class PenaltyContact:
                   + fn[:, None, None] * h_gap[touching]) if with_tangent else None
         out.add(w, np.column_stack([self.slave_nodes[w], edges[touching]]), fn[:, None] * dg,
                 blocks)
+
+    def _secant_pairs(self, state, j, result):
+        """Slipping pairs ``j`` whose slip tangent is the secant one (see ``slip_tangent``)."""
+        if self.slip_tangent == "consistent":
+            return False
+        if self.slip_tangent == "secant":
+            return True
+        return reversed_slip(state.tangential_force[j], result.tangential_force)
 
     def _check_penetration(self, gap, time, step) -> None:
         deep = np.flatnonzero(-gap > 0.5 * self.element_size)

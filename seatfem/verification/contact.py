@@ -29,7 +29,9 @@ def arc_scene(n_master: int = 21, n_slave: int = 7, radius: float = 1.0, frictio
     points = np.vstack([master, slave])
     edges = np.column_stack([np.arange(n_master - 1), np.arange(1, n_master)])
     slaves = np.arange(n_master, n_master + n_slave)
-    return PenaltyContact(slaves, edges, points, 1.0, PENALTY, friction), points
+    # the FD checks below verify the consistent tangent, so no slip gets the secant matrix
+    return PenaltyContact(slaves, edges, points, 1.0, PENALTY, friction,
+                          slip_tangent="consistent"), points
 
 
 def fd_tangent_error(contact, x: np.ndarray, state, step: float = 1.0e-7, dt: float = 0.0
