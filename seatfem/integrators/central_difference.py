@@ -195,7 +195,11 @@ class CentralDifference:
         since_estimate = 0
         h = start.time_step
 
+        def kinetic_now() -> float:     # evaluated when needed, not every increment
+            return scheme_kinetic_energy(mass, v, a, h, work)
+
         def snapshot() -> SolutionState:
+            kinetic = kinetic_now()
             energy = EnergyBalance(kinetic, w_int, w_ext, w_reac, e_init,
                                    max(peak, kinetic, abs(w_int), abs(w_ext), abs(w_reac)),
                                    lowest, tuple(dissipated.items()))
@@ -234,7 +238,6 @@ class CentralDifference:
             w_int += 0.5 * (float(dq @ f_int) + float(dq @ f_int_new))
             w_ext += 0.5 * (float(dq @ f_ext) + float(dq @ f_ext_new))
             w_reac += 0.5 * float(dq_p @ (reaction + reaction_new))
-            kinetic = scheme_kinetic_energy(mass, v, a, h, work)
             if w_int < lowest:
                 lowest = w_int
             if power is not None:
@@ -244,7 +247,7 @@ class CentralDifference:
             f_int, f_ext, reaction, state = f_int_new, f_ext_new, reaction_new, state_new
             t, n = t_new, n + 1
             since_estimate += 1
-            if not math.isfinite(kinetic + w_int):
+            if not math.isfinite(w_int + w_ext):     # a NaN force reaches a work at once
                 raise NumericalFailure(f"non-finite acceleration at {locate_failure(system, a)}",
                                        time=t, step=n)
             if since_estimate >= self.reestimate_every:
@@ -255,11 +258,10 @@ class CentralDifference:
                 scaled, stable, added_now, factors = self._mass_and_step(system, q, state,
                                                                          factors)
                 if scaled is not None:
-                    kinetic_old = kinetic
+                    kinetic_old = kinetic_now()
                     mass, added = scaled, added_now
                     inv_m = free_inverse_mass(mass, bc.dofs)
-                    kinetic = scheme_kinetic_energy(mass, v, a, h, work)
-                    e_init += kinetic - kinetic_old
+                    e_init += kinetic_now() - kinetic_old
                 dt = self._step_size(stable, first=False)
             if on_progress is not None and n % self.progress_every == 0:
                 on_progress(t, h)
