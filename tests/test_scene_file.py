@@ -7,8 +7,8 @@ import pytest
 from seatfem.errors import InputError
 from seatfem.scene import PaperScene
 from seatfem.study.run_inputs import Sampling
-from seatfem.study.scene_file import (MOVED, PAPER_SCENE_FILE, SCENE_GROUPS, SCENE_KEYS,
-                                      SceneFile, load_scene_file, scene_file_text)
+from seatfem.study.scene_file import PAPER_SCENE_FILE, SceneFile, load_scene_file, scene_file_text
+from seatfem.study.scene_layout import MOVED, SCENE_GROUPS, SCENE_KEYS
 
 #: The run keywords when a file sets nothing: run_case's defaults and the scene's 50 cycles.
 DEFAULT_RUN = {"cushion": "saf6060", "frequency_hz": 20.0, "cycles": 50, "mesh_size": None,

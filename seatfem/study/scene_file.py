@@ -53,9 +53,8 @@ parse (with its line and column), a file that is not there.
 from __future__ import annotations
 
 import difflib
-import json
 import sys
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 from seatfem.errors import InputError, check_range
@@ -63,6 +62,8 @@ from seatfem.scene import PaperScene
 from seatfem.scene.validation import check_mesh_size
 from seatfem.study.cushions import Cushion
 from seatfem.study.run_inputs import QUICK_MESH_SIZE, Options, Sampling, check_integer
+from seatfem.study.scene_layout import (MOVED, SCENE_GROUPS, TABLE_KEYS, TABLES, toml_value,
+                                        typed_value)
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -71,20 +72,6 @@ else:                                           # pragma: no cover - Python 3.10
 
 #: The paper's scene with every key at its default (package data).
 PAPER_SCENE_FILE = Path(__file__).parent / "scenes" / "paper.toml"
-#: PaperScene fields that live in another table: field -> table.
-MOVED = {"moduli": "materials", "settle_time_s": "run", "mesh_size_m": "run"}
-#: Keys of each table other than [scene], with their types (optional ones may be left out).
-TABLE_KEYS = {
-    "materials": {"cushion": str, "prony": bool, "moduli": str},
-    "contact": {"penalty_scale": float},
-    "run": {"frequency_hz": float, "cycles": int, "settle_time_s": float, "mesh_size_m": float,
-            "element": str, "integrator": str, "increments_per_cycle": int,
-            "accuracy_target": float, "quick": bool},
-    "outputs": {"outputs_per_cycle": int, "frames_per_cycle": int, "chunks_per_cycle": int},
-}
-TYPES = {"float": float, "int": int, "bool": bool, "str": str, "tuple[float, ...]": tuple}
-SCENE_KEYS = {f.name: TYPES[f.type] for f in fields(PaperScene) if f.name not in MOVED}
-TABLES = {"scene": SCENE_KEYS, **TABLE_KEYS}
 OPTION_KEYS = {f.name for f in fields(Options)}
 #: Cycles when [run] leaves them out: the scene's ``n_cycles``, or this many when ``quick``.
 QUICK_CYCLES = 2
@@ -121,21 +108,6 @@ def _suggest(name: str, allowed) -> str:
     return f"did you mean {close[0]!r}? " if close else ""
 
 
-def _typed(where: str, key: str, value, kind):
-    """``value`` as ``kind`` (ints pass as floats; a tuple is a list of numbers)."""
-    number = isinstance(value, (int, float)) and not isinstance(value, bool)
-    if kind is float and number:
-        return float(value)
-    if kind is tuple and isinstance(value, list) and all(
-            isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
-        return tuple(float(v) for v in value)
-    if kind is not float and kind is not tuple and type(value) is kind:
-        return value
-    expected = {float: "a number", int: "an integer", bool: "true or false", str: "a string",
-                tuple: "a list of numbers"}[kind]
-    raise InputError(f"{where} {key} = {value!r} is not allowed: must be {expected}")
-
-
 def _tables(path: Path, document: dict) -> dict:
     """Check the tables' and keys' names and the values' types; return {table: {key: value}}."""
     out = {}
@@ -154,7 +126,7 @@ def _tables(path: Path, document: dict) -> dict:
                         else _suggest(key, allowed))
                 raise InputError(f"{path}: unknown key {key!r} in [{table}]: {hint}allowed keys "
                                  f"are {', '.join(allowed)}")
-            out.setdefault(table, {})[key] = _typed(f"{path}: [{table}]", key, value,
+            out.setdefault(table, {})[key] = typed_value(f"{path}: [{table}]", key, value,
                                                     allowed[key])
     return out
 
@@ -232,38 +204,6 @@ def load_scene_file(path: str | Path) -> SceneFile:
     return scene_file_from(read_scene_tables(path), path)
 
 
-def _toml(value) -> str:
-    """One TOML value: floats by repr (they read back to the same bits), strings quoted."""
-    if isinstance(value, bool):
-        return "true" if value else "false"
-    if isinstance(value, (tuple, list)):
-        return "[" + ", ".join(_toml(v) for v in value) + "]"
-    if isinstance(value, str):
-        return json.dumps(value)
-    return repr(value)
-
-
-#: The [scene] keys in groups, each with the comment written above it.
-SCENE_GROUPS = (
-    ("Body: muscle region with the IT (circle) and femur (bar) cut out; x from the body rear",
-     ("body_length_m", "body_rear_x_m", "buttock_height_m", "knee_height_m", "buttock_radius_m",
-      "it_x_m", "it_radius_m", "it_tissue_m", "femur_start_x_m", "femur_end_x_m",
-      "femur_thickness_m", "femur_axis_height_m", "femur_reference_fraction")),
-    ("Cushion: a rectangle below the body, its bottom is the moving base",
-     ("cushion_thickness_m", "cushion_length_m", "cushion_start_x_m", "cushion_bottom_y_m",
-      "gap_m")),
-    ("Loads and contact: point masses on the IT and femur reference points, Coulomb friction",
-     ("it_mass_kg", "femur_mass_kg", "gravity_m_s2", "thickness_m", "friction")),
-    ("Study: base amplitude A of u_y = A sin 2 pi f (t - t_settle), the study's frequencies and\n"
-     "cycles (elastic_cushion_prony is recorded only: [materials] prony switches the series)",
-     ("elastic_cushion_prony", "base_amplitude_m", "frequencies_hz", "extra_frequencies_hz",
-      "n_cycles", "n_amplitude_cycles")),
-    ("Sensors: x offsets of A, B, C from the IT centre, their window, the von Mises radius",
-     ("sensor_a_offset_m", "sensor_b_offset_m", "sensor_c_offset_m", "sensor_window_m",
-      "mises_radius_m")),
-    ("Mesh: sizes near the IT and along the contact zone = mesh_size_m / refinement",
-     ("it_refinement", "contact_refinement", "contact_zone_depth_m")),
-)
 #: Defaults of the run dict.
 RUN_DEFAULTS = {"cushion": "saf6060", "frequency_hz": 20.0, "cycles": 2, "mesh_size": None,
                 **asdict(Options()), "quick": False}
@@ -290,14 +230,14 @@ def scene_file_text(scene: PaperScene, run: dict, sampling: Sampling, header: st
     def table(name, comment, items):
         lines.append(f"[{name}]  # {comment}")
         for key, value, note in items:
-            text = f"{key} = {_toml(value)}" if value is not None else f"# {key} ="
+            text = f"{key} = {toml_value(value)}" if value is not None else f"# {key} ="
             lines.append(f"{text}  # {note}" if note else text)
         lines.append("")
 
     lines.append("[scene]  # the paper's scene: SI units, the unit in each name")
     for comment, keys in SCENE_GROUPS:
         lines += [f"# {line}" for line in comment.split("\n")]
-        lines += [f"{key} = {_toml(getattr(scene, key))}" for key in keys]
+        lines += [f"{key} = {toml_value(getattr(scene, key))}" for key in keys]
     lines.append("")
     table("materials", "cushion and muscle", [
         ("cushion", run["cushion"], "saf6060 | elastic15000 | elastic20000"),
