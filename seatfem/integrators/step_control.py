@@ -80,7 +80,7 @@ class StepControl:
         """
         if self.fixed:
             return min(dt * self.grow, self.initial)
-        if dt < ceiling and self.easy_iterations < iterations <= self.hard_iterations:
+        if dt < ceiling < math.inf and self.easy_iterations < iterations <= self.hard_iterations:
             return min(max(dt * self.grow, self.minimum), ceiling, self.maximum)
         if iterations <= self.easy_iterations:
             dt *= self.grow
