@@ -19,6 +19,9 @@ def test_figures_writes_every_figure_and_the_index(tmp_path):
     names = [name for group in FIGURES for name in group.files]
     for name in names:
         data = (tmp_path / name).read_bytes()
+        if name.endswith(".md"):                      # claims.md: a markdown table
+            assert data.startswith(b"#") and b"|" in data, name
+            continue
         assert len(data) > 10_000, name
         assert data[:8] == b"\x89PNG\r\n\x1a\n" if name.endswith(".png") else data[:6] == b"GIF89a"
     index = (tmp_path / "README.md").read_text()
