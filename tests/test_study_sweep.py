@@ -7,6 +7,7 @@ paths use a stand-in for ``run_case`` on a thread pool.
 import json
 import os
 import shutil
+import time
 from concurrent.futures import Executor, ThreadPoolExecutor
 from types import SimpleNamespace
 
@@ -157,6 +158,38 @@ def test_ctrl_c_stops_the_study_and_keeps_its_record(tmp_path, monkeypatch):
         run_study(tmp_path, cases, executor=pool, progress=False, **QUICK)
     record = json.loads((tmp_path / "study.json").read_text())
     assert {c["status"] for c in record["cases"]} <= {"finished", "pending"}
+
+
+class CountingPool(ThreadPoolExecutor):
+    """A thread pool that records the most futures it ever held unfinished."""
+
+    def __init__(self, workers):
+        super().__init__(workers)
+        self.futures, self.most = [], 0
+
+    def submit(self, fn, /, *args, **kwargs):
+        self.futures.append(super().submit(fn, *args, **kwargs))
+        self.most = max(self.most, sum(not f.done() for f in self.futures[:-1]) + 1)
+        return self.futures[-1]
+
+
+def test_our_own_pool_never_holds_more_cases_than_workers(tmp_path, monkeypatch):
+    """A queued case would start after Ctrl-C (a process pool's queued calls cannot be
+    cancelled), so the study gives its own pool one case per worker at a time."""
+    pools = []
+    monkeypatch.setattr(sweep, "default_executor", lambda workers: pools.append(
+        CountingPool(workers)) or pools[-1])
+    quick_case = fake_run_case()
+
+    def slow_case(**kwargs):
+        time.sleep(0.2)                  # long enough for the cases to overlap
+        return quick_case(**kwargs)
+
+    monkeypatch.setattr(sweep, "run_case", slow_case)
+    cases = study_cases(["saf6060", "elastic20000"], [10, 20])
+    result = run_study(tmp_path, cases, workers=2, progress=False, **QUICK)
+    assert [o.status for o in result.outcomes] == ["finished"] * 4
+    assert pools[0].most == 2
 
 
 def test_on_a_local_dask_cluster(tmp_path):

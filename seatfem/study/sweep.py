@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import sys
 import time as clock
-from concurrent.futures import Executor, as_completed
+from concurrent.futures import FIRST_COMPLETED, Executor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -254,10 +254,12 @@ def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto
     waiting = [c for c in cases if c not in sweep.outcomes]
     sweep.write()
     own = executor is None and bool(waiting)
+    window = None
     if own:
-        executor = default_executor(DEFAULT_WORKERS if workers is None else workers)
+        window = DEFAULT_WORKERS if workers is None else int(workers)
+        executor = default_executor(window)
     try:
-        sweep.run(executor, waiting, settings, inputs, own)
+        sweep.run(executor, waiting, settings, inputs, own, window)
     finally:
         if own:
             executor.shutdown(wait=True, cancel_futures=True)
@@ -275,20 +277,35 @@ class _Sweep:
         self.outcomes[outcome.case] = outcome
         self.progress.report(outcome)
 
-    def run(self, executor, waiting, settings, inputs, own: bool) -> None:
-        """Submit the waiting cases and record each as it ends (files rewritten each time)."""
-        with single_threaded_workers():
-            futures = {executor.submit(run_one_case, c, settings, str(self.out / c.name),
-                                       inputs[c]): c for c in waiting}
+    def run(self, executor, waiting, settings, inputs, own: bool, window: int | None) -> None:
+        """Submit the waiting cases, at most ``window`` at a time (None: all at once), and
+        record each as it ends (files rewritten each time).
+
+        A window as wide as our own pool keeps the pool from queueing a case that would start
+        after a Ctrl-C."""
+        queue, futures = list(waiting), {}
+
+        def submit_next() -> None:
+            case = queue.pop(0)
+            with single_threaded_workers():
+                futures[executor.submit(run_one_case, case, settings, str(self.out / case.name),
+                                        inputs[case])] = case
+
+        for _ in range(len(queue) if window is None else min(window, len(queue))):
+            submit_next()
         try:
-            for future in as_completed(futures):
-                case = futures[future]
-                try:
-                    outcome = future.result()
-                except Exception as exc:          # noqa: BLE001 — the executor lost the case
-                    outcome = CaseOutcome(case, "failed", None, one_line(exc), 0.0)
-                self.end(outcome)
-                self.write()
+            while futures:
+                done, _ = wait(futures, return_when=FIRST_COMPLETED)
+                for future in done:
+                    case = futures.pop(future)
+                    try:
+                        outcome = future.result()
+                    except Exception as exc:      # noqa: BLE001 — the executor lost the case
+                        outcome = CaseOutcome(case, "failed", None, one_line(exc), 0.0)
+                    self.end(outcome)
+                    self.write()
+                    if queue:
+                        submit_next()
         except KeyboardInterrupt:
             for future in futures:
                 future.cancel()
