@@ -222,10 +222,10 @@ for cushion, points in amplitudes.items():
 # the pressure swing is the cushion's stiffness and damping times the 3 mm stroke. For an
 # undamped spring that limit is $\Delta p_B \approx p_B\,\omega_n^2 A/g$, set by the
 # *static* stiffness alone; damping adds a part growing with $\omega$ ($T \to 2\zeta/r$, so
-# $\omega^2 T \propto \zeta\,\omega\,\omega_n$). The rigid-body curves bracket the foam's
-# amplitudes at 20–50 Hz within a factor of about two, with a damping ratio that is not a
-# property of the foam but of its Prony series at those rates; the finite element model needs no
-# such guess. The elastic cushions, stiffer at their settled compression, have a higher $f_n$
+# $\omega^2 T \propto \zeta\,\omega\,\omega_n$). How close the two curves come to the foam's
+# points at 20–50 Hz depends on a damping ratio that is not a constant of the foam but follows
+# from its Prony series at those rates, and on the body not being rigid; the finite element
+# model needs neither guess. The elastic cushions, stiffer at their settled compression, have a higher $f_n$
 # (not measured here) and larger swings. (In quick mode two cycles are not enough for the
 # start-up transient to die out, so the 20 and 50 Hz amplitudes still contain some of it.)
 #
