@@ -10,10 +10,13 @@ capped at T/N as the study does) for each cushion and frequency, twice:
 * ``after``: the defaults (start from the last converged displacements; secant tangent for
   pairs slipping against their start-of-increment friction force).
 
-Both solve the same equations to the same tolerance; only the Newton path differs. Printed per
+Both solve the same equations to the same tolerance; only the Newton path differs (the step
+regrowth after a cut is in both). Where ``before`` had to cut, its increments and hence its
+HHT answer differ a little. Printed per
 case: wall time per cycle (median of ``--repeats``), increments tried and failed, Newton
 iterations per accepted increment, the smallest increment, and the pressure at B at the end
-of the cycle under both settings (they must agree to the Newton tolerance).
+of the cycle under both settings (equal where the increments were). Figures of a run:
+``bench/results/implicit_friction.json``.
 
 Run: ``python bench/implicit_friction.py [--mesh-size 0.02] [--frequencies 1 10]
 [--cushions saf6060 elastic20000] [--repeats 1] [--cache DIR]``. Last line: JSON.
