@@ -25,6 +25,16 @@ tangent, with ``∇F_N = −k_N ∇g``; in stick ``∇F_T = −k_T T`` and ``∇
     K = ∇g ⊗ ∇F_N + F_N ∇²g + T ⊗ ∇F_T + F_T (∇ξ ⊗ ∇L + L ∇²ξ + ∇L ⊗ ∇c + c ∇²L).
 
 It is symmetric in stick and unsymmetric in slip, as Coulomb friction is.
+
+Newton and the stick band. A slipping pair has no tangential stiffness of its own, so a Newton
+correction from slip moves its slave node by about ``μF_N/k_e`` (``k_e`` the tangential
+stiffness of the bodies behind it). With a stiff stick spring (``k_T > k_e``; the default
+penalty makes the elastic slip ``μF_N/k_T = μ × penetration``, a fraction of a percent of the
+element size) that step jumps clean over the stick band into slip the other way, and the
+iterates of a pair that should stick cycle slip+ ↔ slip− (residual ``2μF_N``, see
+:mod:`seatfem.verification.friction_newton`). :func:`pair_tangent` can therefore give a
+reversed slip the secant stiffness of the clamp instead; the forces, and so the solution,
+are unchanged.
 """
 
 from __future__ import annotations
