@@ -166,7 +166,7 @@ def max_pressure_vs_frequency(study: StudyRuns, path: str | Path, frequencies=No
     missing = study.missing(cushions, frequencies)
     n_cycles = sorted({c.summary["pressure_B"]["n_cycles"] for c in drawn})
     caption = (f"Maxima over the whole vibration step; amplitude = half the peak-to-peak over "
-               f"the last {'/'.join(map(str, n_cycles))} cycle(s). " + fidelity_caption(drawn)
+               f"the last {' or '.join(map(str, n_cycles))} cycle(s). " + fidelity_caption(drawn)
                + missing_text(missing))
     return FigureResult(save(fig, path, caption), data, missing)
 
