@@ -6,10 +6,10 @@ not converge (or meets an inverted element) is retried with the step times ``cut
 ``minimum`` the run stops with :class:`~seatfem.errors.NumericalFailure`.
 
 A cut is a local retreat, not a new normal: after a failure the integrator remembers the
-increment that failed first (``ceiling``, the size the run had before the retreat), and every increment that converges in at most
-``hard_iterations`` grows the next one by ``grow`` back up to it, however many iterations it
-took. Without this, a run whose increments typically need a few more than ``easy_iterations``
-would stay at the cut size for good.
+increment that failed first (``ceiling``, the size the run had before the retreat), and every
+increment that converges in at most ``hard_iterations`` (not only the easy ones) grows the next
+one by ``grow``, back up to it. Without this, a run whose increments typically need a few more
+than ``easy_iterations`` would stay at the cut size for good.
 
 >>> control = StepControl(initial=0.1, maximum=0.2)
 >>> control.after_success(0.1, iterations=2), control.after_failure(0.1)
