@@ -26,7 +26,6 @@ nodes, ``(n_points, 2)``; :meth:`PenaltyContact.tangent` returns ``K = ∂f/∂x
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import replace
 
 import numpy as np
@@ -36,15 +35,12 @@ from seatfem.contact.assembly import PairCollector, scatter_forces, scatter_matr
 from seatfem.contact.friction import pair_forces, pair_tangent, return_mapping, reversed_slip
 from seatfem.contact.kinematics import segment_pair, unit_normals, vertex_pair
 from seatfem.contact.parameters import positive_per_node
+from seatfem.contact.penetration import PenetrationWarning, warn_deep_penetration  # noqa: F401
 from seatfem.contact.search import SegmentSearch, closest_segment
 from seatfem.contact.state import SLIP, STICK, ContactReport, ContactState
 from seatfem.contact.stick_transport import carried_stick_points
 from seatfem.contact.surface import MasterSurface, tributary_lengths
 from seatfem.errors import InputError, check_range
-
-
-class PenetrationWarning(UserWarning):
-    """A slave node went deeper into the master than half its element size."""
 
 
 class PenaltyContact:
@@ -224,8 +220,8 @@ class PenaltyContact:
                                with_tangent)
         t_new, n_new = state.time + dt, state.increment + 1
         if self.warn_penetration:
-            self._check_penetration(out.gap, t_new if time is None else time,
-                                    n_new if step is None else step)
+            warn_deep_penetration(out.gap, self.element_size, self.slave_nodes, self._warned,
+                                  t_new if time is None else time, n_new if step is None else step)
         length, arc, _ = self.surface.arc_length(x)
         trial = ContactState(out.segment, out.stick_xi, out.slip, out.dissipation, out.status,
                              out.gap, out.normal, out.tangential, out.slave_force, length, arc,
@@ -309,16 +305,3 @@ class PenaltyContact:
         if self.slip_tangent == "secant":
             return True
         return reversed_slip(state.tangential_force[j], result.tangential_force)
-
-    def _check_penetration(self, gap, time, step) -> None:
-        deep = np.flatnonzero(-gap > 0.5 * self.element_size)
-        for index in deep:
-            node = int(self.slave_nodes[index])
-            if node in self._warned:
-                continue
-            self._warned.add(node)
-            where = "".join([f" at t = {time:.6g} s" if time is not None else "",
-                             f", step {step}" if step is not None else ""])
-            warnings.warn(f"slave node {node} penetrates the master by {-gap[index]:.3g} m, more "
-                          f"than half its element size ({self.element_size[index]:.3g} m){where}",
-                          PenetrationWarning, stacklevel=3)
