@@ -12,7 +12,7 @@
 # 3–4 (explicit and implicit time integration) and tutorial 8 for how each case's integrator and
 # mesh are chosen (`integrator="auto"`). Quick mode runs a small study on the coarse mesh, two
 # cycles a case; without it the notebook uses the full study (3 cushions × 6 frequencies, 50
-# cycles each) that `seatfem figures` keeps in `runs/study` — about an hour on two cores the
+# cycles each) that `seatfem figures` keeps in `runs/study` — tens of minutes on two cores the
 # first time, instant afterwards because finished cases are skipped.
 
 # +
