@@ -39,8 +39,8 @@ import numpy as np
 
 from seatfem.study.fidelity import choose_fidelity, mesh_cost
 from seatfem.study.richardson import richardson
-from speed_accuracy_reference import (RESULTS, load_runs, reference_points, run_missing,
-                                      sweep_points)
+from speed_accuracy_reference import (RESULTS, identity, load_runs, reference_points,
+                                      run_missing, sweep_points)
 
 OUT = RESULTS.parent / "speed_accuracy.json"
 TARGET = 0.02
@@ -111,8 +111,9 @@ def _step_correction(runs, f: float, figure: str, mesh_value: float) -> dict:
     return {"step_sequence": steps.as_dict(), "step_shift": shift, "value": mesh_value + shift}
 
 
-def label(r: dict) -> str:
-    """Short name of a point, e.g. ``explicit 12 mm``, ``HHT/20 12 mm tri``, ``settle 8 mm``."""
+def label(r: dict, main_code: str | None = None) -> str:
+    """Short name of a point, e.g. ``explicit 12 mm``, ``HHT/20 12 mm tri``, ``settle 8 mm``;
+    ``@code`` when it ran on another code than ``main_code``."""
     if not r["cycles"]:
         method = "settle"
     elif r["integrator"] == "explicit":
@@ -122,10 +123,12 @@ def label(r: dict) -> str:
     extra = "" if r["element"] == "quad" else f" {r['element']}"
     if r["penalty_scale"] != 10.0:
         extra += f" penalty×{r['penalty_scale']:g}"
+    if main_code is not None and r.get("code") != main_code:
+        extra += f" @{r.get('code')}"
     return f"{method} {1e3 * r['mesh_size_m']:g} mm{extra}"
 
 
-def errors(runs, refs) -> dict:
+def errors(runs, refs, main_code: str | None = None) -> dict:
     """Per case the points with their relative errors against the reference values."""
     out = {}
     for case, figures in refs.items():
@@ -137,7 +140,8 @@ def errors(runs, refs) -> dict:
         for r in mine:
             settle = case == "settle"
             errs = {k: abs(r[k] - ref["value"]) / abs(ref["value"]) for k, ref in figures.items()}
-            points.append({"label": label(r), "integrator": r["integrator"],
+            points.append({"label": label(r, main_code), "code": r.get("code"),
+                           "integrator": r["integrator"],
                            "mesh_size_m": r["mesh_size_m"], "element": r["element"],
                            "increments_per_cycle": r["increments_per_cycle"],
                            "penalty_scale": r["penalty_scale"],
@@ -157,6 +161,22 @@ def errors(runs, refs) -> dict:
 def _cycle_cost(r: dict) -> float | None:
     """CPU time of one vibration cycle of run ``r``, s."""
     return (r["cpu_s"] - r["settle_cpu_s"]) / r["cycles"] if r["cycles"] else None
+
+
+def code_speed(every, main_code: str) -> dict:
+    """CPU time of the same point on each other code over its time on ``main_code`` (the
+    Quad4R control of the variants)."""
+    out = {}
+    for r in every:
+        if r.get("code") == main_code:
+            continue
+        same = [m for m in every if m.get("code") == main_code
+                and all(m[k] == r[k] for k in ("cushion", "frequency_hz", "integrator",
+                                               "mesh_size_m", "increments_per_cycle",
+                                               "element", "penalty_scale", "cycles"))]
+        if same:
+            out[f"{r['code']}: {label(r)}"] = r["cpu_s"] / same[0]["cpu_s"]
+    return out
 
 
 def pareto_front(points: list[dict], figure: str) -> list[dict]:
@@ -269,11 +289,12 @@ def fidelity_tables(result: dict) -> str:
     per measured frequency every Quad4R setting with its deviation from the reference and,
     for HHT, its measured cycle cost. A run that *is* the reference (deviation 0; the finest
     mesh when the sequence is not extrapolated) is left out: its error is not measured."""
-    figure = FRONT_FIGURE["vibration"]
+    figure, code = FRONT_FIGURE["vibration"], result["main_code"]
+    mine = lambda p: (p["element"] == "quad" and p["penalty_scale"] == 10.0  # noqa: E731
+                      and p["code"] == code)
     vib = [p for case, pts in result["points"].items() if case != "settle" for p in pts
-           if p["element"] == "quad" and p["penalty_scale"] == 10.0]
-    settles = {p["mesh_size_m"]: p["cost_s"] for p in result["points"]["settle"]
-               if p["element"] == "quad"}
+           if mine(p)]
+    settles = {p["mesh_size_m"]: p["cost_s"] for p in result["points"]["settle"] if mine(p)}
     lines = ["MESHES = ("]
     for h in sorted({p["mesh_size_m"] for p in vib}, reverse=True):
         ex = [p for p in vib if p["mesh_size_m"] == h and p["integrator"] == "explicit"]
@@ -291,8 +312,8 @@ def fidelity_tables(result: dict) -> str:
         if not ref:
             continue
         lines.append(f"    {edge}: ({float(case):.1f}, (")
-        for p in sorted((p for p in result["points"][case] if p["element"] == "quad"
-                         and p["penalty_scale"] == 10.0 and p["errors"][figure] > 0.0),
+        for p in sorted((p for p in result["points"][case] if mine(p)
+                         and p["errors"][figure] > 0.0),
                         key=lambda p: p["cost_s"]):
             bound = p["errors"][figure]
             cycle = f", {p['cycle_cost_s']:.3g}" if p["integrator"] == "implicit" else ""
@@ -314,14 +335,19 @@ def main() -> None:
         return
     if args.run:
         run_missing(reference_points() + sweep_points())
-    runs = load_runs()
+    every = list({identity(r): r for r in reversed(load_runs())}.values())[::-1]  # first of twins
+    codes = [r.get("code") for r in every]
+    main_code = max(set(codes), key=codes.count)
+    runs = [r for r in every if r.get("code") == main_code]     # references, fronts, fits
     refs = references(runs)
-    points = errors(runs, refs)
+    points = errors(every, refs, main_code)
     fronts = {case: [p["label"] for p in pareto_front(
-        pts, FRONT_FIGURE["settle" if case == "settle" else "vibration"])]
+        [p for p in pts if p["code"] == main_code],
+        FRONT_FIGURE["settle" if case == "settle" else "vibration"])]
         for case, pts in points.items()}
     fits = cost_fits(runs)
     result = {"target": TARGET, "cycles": _cycles(runs), "load_average_now": os.getloadavg(),
+              "main_code": main_code, "code_speed": code_speed(every, main_code),
               "references": refs, "points": points, "fronts": fronts, "fits": fits,
               "goals": goals(points, refs),
               "command": "python bench/speed_accuracy_reference.py --set all && "

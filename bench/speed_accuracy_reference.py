@@ -10,10 +10,13 @@ The point sets:
 
 ``reference`` — SAF 6060: the settle alone at mesh sizes 0.03/0.02/0.012/0.008 m, explicit runs
 at 20 and 50 Hz on 0.03/0.02/0.012/0.008 m, HHT at 1 Hz with 80 increments a cycle on
-0.02/0.012/0.008 m (Richardson extrapolation in ``bench/speed_accuracy.py``), and the step
-sequence 20/40/80 increments a cycle at 1 Hz on 0.012 m.
-``sweep`` — the cheaper points that make the error-versus-cost front: HHT with 10…80
-increments a cycle at every frequency, Tri3 and penalty scales where run_case offers them.
+0.03/0.02/0.012 m (Richardson extrapolation in ``bench/speed_accuracy.py``; 8 mm at 1 Hz did
+not fit the compute budget), and the step sequence 20/40/80 increments a cycle at 1 Hz on
+0.012 m.
+``sweep`` — the cheaper points that make the error-versus-cost front: HHT with 10…40
+increments a cycle at each frequency (at 20 Hz on 12 mm only 10 and 20: HHT/20 there already
+costs twice the explicit run). ``variants`` — Tri3 and penalty scales 3 and 30 at
+20 Hz (run_case options of a later code), with a Quad4R control point on that code.
 Explicit runs at 1 Hz are not run: the explicit step does not depend on the drive, so their
 cost is that of a 20 Hz cycle times 20 (:mod:`seatfem.study.fidelity` prices them so).
 
@@ -36,7 +39,6 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import argparse  # noqa: E402
-import inspect  # noqa: E402
 import json  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
@@ -76,24 +78,25 @@ def reference_points(cushion: str = "saf6060") -> list[dict]:
     pts += [point(cushion, f, "explicit", 0.03) for f in (50.0, 20.0)]
     pts += [point(cushion, 1.0, "implicit", h, 80) for h in (0.02, 0.012)]
     pts += [point(cushion, 1.0, "implicit", 0.012, n) for n in (20, 40)]
-    pts += [point(cushion, 1.0, "implicit", 0.008, 80)]
+    pts += [point(cushion, 1.0, "implicit", 0.03, 80)]
     return pts
 
 
 def sweep_points(cushion: str = "saf6060") -> list[dict]:
-    pts = []
-    for f in (20.0, 50.0):
-        pts += [point(cushion, f, "implicit", h, n) for h in (0.03, 0.02, 0.012)
-                for n in (10, 20, 40)]
-        pts += [point(cushion, f, "implicit", 0.012, 80)]
-    pts += [point(cushion, 1.0, "implicit", h, n) for h in (0.03, 0.02) for n in (10, 20, 40)]
-    pts += [point(cushion, 1.0, "implicit", 0.012, 10)]
-    options = inspect.signature(run_case).parameters
-    if "element" in options:
-        pts += [settle_point(h, cushion, "tri") for h in (0.03, 0.02, 0.012)]
-        pts += [point(cushion, 20.0, "explicit", h, element="tri") for h in (0.03, 0.02, 0.012)]
-    if "penalty_scale" in options:
-        pts += [point(cushion, 20.0, "explicit", 0.012, penalty_scale=s) for s in (3.0, 30.0)]
+    pts = [point(cushion, 20.0, "implicit", h, n) for h in (0.03, 0.02) for n in (10, 20, 40)]
+    pts += [point(cushion, 20.0, "implicit", 0.012, n) for n in (10, 20)]
+    pts += [point(cushion, 50.0, "implicit", h, n) for h in (0.012, 0.02) for n in (10, 20)]
+    pts += [point(cushion, 1.0, "implicit", 0.02, n) for n in (10, 20, 40)]
+    pts += [point(cushion, 1.0, "implicit", 0.03, 20), point(cushion, 1.0, "implicit", 0.012, 10)]
+    return pts
+
+
+def variant_points(cushion: str = "saf6060") -> list[dict]:
+    """Tri3 and penalty-scale variants at 20 Hz on a later code, with the Quad4R explicit
+    12 mm point as the control that relates its costs to the main sweep's."""
+    pts = [point(cushion, 20.0, "explicit", 0.012)]
+    pts += [point(cushion, 20.0, "explicit", h, element="tri") for h in (0.02, 0.012)]
+    pts += [point(cushion, 20.0, "explicit", 0.012, penalty_scale=s) for s in (3.0, 30.0)]
     return pts
 
 
@@ -154,7 +157,8 @@ def steady_figures(rows: list[dict], p: dict) -> dict:
 
 
 def identity(record: dict) -> tuple:
-    return tuple(record[k] for k in point())
+    """The point's settings and the code that ran it."""
+    return (*(record[k] for k in point()), record.get("code", CODE))
 
 
 def load_runs(path: Path = RESULTS) -> list[dict]:
@@ -170,7 +174,7 @@ def run_missing(points: list[dict], path: Path = RESULTS) -> list[dict]:
     path.parent.mkdir(parents=True, exist_ok=True)
     new = []
     for p in points:
-        if identity(p) in {identity(r) for r in load_runs(path) if "failed" not in r}:
+        if identity({**p, "code": CODE}) in {identity(r) for r in load_runs(path)}:
             continue
         try:
             record = {**run_point(p), "code": CODE}
@@ -186,7 +190,8 @@ def run_missing(points: list[dict], path: Path = RESULTS) -> list[dict]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--set", choices=("reference", "sweep", "all"), default="all")
+    parser.add_argument("--set", choices=("reference", "sweep", "all", "variants"),
+                        default="all")
     parser.add_argument("--cushion", default="saf6060")
     parser.add_argument("--reverse", action="store_true",
                         help="last point first (a second sweep sharing the results file)")
@@ -196,6 +201,8 @@ def main() -> None:
         points += reference_points(args.cushion)
     if args.set in ("sweep", "all"):
         points += sweep_points(args.cushion)
+    if args.set == "variants":
+        points += variant_points(args.cushion)
     new = run_missing(points[::-1] if args.reverse else points)
     print(json.dumps({"points_run": len(new), "wall_s": sum(r.get("wall_s", 0.0) for r in new),
                       "failed": sum("failed" in r for r in new)}))

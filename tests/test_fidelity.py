@@ -1,9 +1,12 @@
-"""choose_fidelity: the rule's frequency ranges, targets, quick runs and bad input."""
+"""choose_fidelity: the rule's frequency bands, targets, quick runs and bad input."""
 
 import pytest
 
 from seatfem.errors import InputError
-from seatfem.study.fidelity import MESHES, Fidelity, _increments_for, choose_fidelity
+from seatfem.study.fidelity import (MEASURED, STUDY_CYCLES, Fidelity, band, choose_fidelity,
+                                    run_cost_s)
+
+FREQUENCIES = (0.1, 1.0, 10.0, 20.0, 30.0, 50.0)
 
 
 def test_slow_drives_are_implicit_and_fast_ones_explicit():
@@ -12,43 +15,46 @@ def test_slow_drives_are_implicit_and_fast_ones_explicit():
     assert choose_fidelity(50.0).integrator == "explicit"
 
 
-def test_implicit_choice_names_its_increments_and_explicit_none():
-    slow, fast = choose_fidelity(1.0), choose_fidelity(50.0)
-    assert isinstance(slow.increments_per_cycle, int) and slow.increments_per_cycle >= 1
-    assert fast.increments_per_cycle is None
+def test_increments_only_for_implicit():
+    for f in FREQUENCIES:
+        chosen = choose_fidelity(f)
+        assert (chosen.increments_per_cycle is None) == (chosen.integrator == "explicit")
 
 
-def test_choice_meets_the_target_it_was_given():
-    for target in (0.02, 0.05, 0.2):
-        for f in (0.1, 1.0, 10.0, 20.0, 30.0, 50.0):
-            chosen = choose_fidelity(f, target=target)
-            assert chosen.expected_error <= target
-            assert chosen.reason.endswith(".") and chosen.reason.count(". ") == 0
+def test_a_frequency_uses_the_nearest_measured_band_at_or_above_it():
+    assert band(0.1)[0] == 1.0 and band(1.0)[0] == 1.0
+    assert band(10.0)[0] == 20.0 and band(20.0)[0] == 20.0
+    assert band(30.0)[0] == 50.0 and band(500.0)[0] == 50.0
+
+
+@pytest.mark.parametrize("target", [0.02, 0.05, 0.2])
+def test_the_choice_is_the_cheapest_measured_setting_within_the_target(target):
+    for f in FREQUENCIES:
+        chosen = choose_fidelity(f, target=target)
+        _, settings = band(f)
+        within = [s for s in settings if s.error <= target]
+        cheapest = min(run_cost_s(s, f, STUDY_CYCLES) for s in within)
+        assert chosen.expected_error <= target
+        assert chosen.expected_wall_s == pytest.approx(cheapest)
+
+
+def test_the_reason_is_one_sentence_naming_the_method():
+    for f in FREQUENCIES:
+        chosen = choose_fidelity(f)
+        assert chosen.reason.endswith(".") and ". " not in chosen.reason
+        assert chosen.reason.startswith("HHT") == (chosen.integrator == "implicit")
 
 
 def test_a_looser_target_never_costs_more():
-    for f in (0.1, 1.0, 20.0, 50.0):
-        tight, loose = choose_fidelity(f, target=0.02), choose_fidelity(f, target=0.2)
-        assert loose.mesh_size_m >= tight.mesh_size_m
+    for f in FREQUENCIES:
+        tight, loose = choose_fidelity(f, target=0.02), choose_fidelity(f, target=0.5)
         assert loose.expected_wall_s <= tight.expected_wall_s
 
 
-def test_the_choice_is_the_cheaper_of_the_two_methods_on_its_mesh():
-    """At the chosen mesh, the other method would cost more per cycle."""
-    for f in (0.1, 1.0, 10.0, 20.0, 30.0, 50.0):
-        chosen = choose_fidelity(f)
-        mesh = next(m for m in MESHES if m.size_m == chosen.mesh_size_m)
-        if chosen.integrator == "implicit":
-            assert mesh.implicit_cycle_s(chosen.increments_per_cycle) < mesh.explicit_cycle_s(f)
-        else:
-            n, _ = _increments_for(f, 0.02 - mesh.b_error)
-            assert mesh.explicit_cycle_s(f) <= mesh.implicit_cycle_s(n)
-
-
-def test_quick_uses_the_coarsest_mesh_whatever_the_target():
-    coarsest = max(m.size_m for m in MESHES)
-    for f in (0.1, 20.0, 50.0):
-        chosen = choose_fidelity(f, quick=True, target=0.001)
+def test_quick_uses_the_coarsest_measured_mesh_whatever_the_target():
+    for f in FREQUENCIES:
+        chosen = choose_fidelity(f, quick=True, target=1e-9)
+        coarsest = max(s.mesh_size_m for s in band(f)[1])
         assert chosen.mesh_size_m == coarsest and "quick" in chosen.reason
 
 
@@ -58,10 +64,11 @@ def test_expected_wall_time_grows_with_cycles_and_the_choice_does_not_change():
     assert few.expected_wall_s < many.expected_wall_s
 
 
-def test_fidelity_is_frozen():
+def test_every_cushion_is_accepted_and_fidelity_is_frozen():
+    for cushion in ("saf6060", "elastic15000", "ELASTIC20000"):
+        assert isinstance(choose_fidelity(1.0, cushion=cushion), Fidelity)
     with pytest.raises(AttributeError):
         choose_fidelity(1.0).integrator = "explicit"
-    assert Fidelity("explicit", 0.01, None, "r.").expected_error is None
 
 
 @pytest.mark.parametrize("kwargs, name", [
@@ -77,6 +84,12 @@ def test_bad_input_names_the_parameter(kwargs, name):
         choose_fidelity(**kwargs)
 
 
-def test_a_target_below_the_finest_measured_mesh_is_refused():
-    with pytest.raises(InputError, match="^target = .*finest measured mesh"):
-        choose_fidelity(20.0, target=1e-4)
+def test_a_target_below_every_measured_setting_is_refused():
+    best = min(s.error for s in MEASURED[20.0][1])
+    with pytest.raises(InputError, match="^target = .*best setting measured at 20 Hz"):
+        choose_fidelity(20.0, target=best / 2)
+
+
+def test_no_measured_setting_claims_to_be_exact():
+    """The reference runs are not offered: their error is not measured."""
+    assert all(s.error > 0 for _, settings in MEASURED.values() for s in settings)

@@ -1,12 +1,13 @@
 """Choose the integrator, mesh and step of a run from an accuracy target and measured costs.
 
-The rule, in one sentence: **take the coarsest measured mesh whose error on the pressure at B is
-within the target, then the cheaper of central differences (cost ∝ simulated time / stable
-step) and HHT-α (cost ∝ cycles × increments per cycle, with the fewest increments per cycle
-that keep the time error within what the mesh leaves of the target).**
+The rule, in one sentence: **of the settings measured at the nearest study frequency at or
+above the drive's, take the cheapest whose error on the B amplitude is within the target,
+pricing central differences by simulated time over the stable step and HHT-α by its measured
+cost per cycle.**
 
-Both costs grow linearly with the number of cycles, so the choice does not depend on it; their
-ratio for a run of ``n`` cycles at frequency ``f`` is
+Why two prices. Central differences must resolve the fastest wave in the smallest element, so
+one cycle costs ``(1/f)/Δt_stable`` increments whatever the drive does; HHT-α is unconditionally
+stable and needs only the ``N`` increments a cycle that resolve the *response*. For ``n`` cycles
 
 .. math::
 
@@ -14,17 +15,27 @@ ratio for a run of ``n`` cycles at frequency ``f`` is
       = \\frac{(n/f)\\,c_e/\\Delta t_{\\text{stable}}}{n\\,N\\,c_i}
       = \\frac{c_e}{f\\,N\\,c_i\\,\\Delta t_{\\text{stable}}},
 
-with ``c_e`` the wall time of one explicit increment, ``c_i`` that of one HHT increment (its
-Newton iterations included) and ``N`` the HHT increments per cycle. Explicit wins above the
-*switch frequency* ``f* = c_e / (N c_i Δt_stable)``: on the default mesh (0.012 m;
-``Δt_stable ≈ 2.7e-5 s``, ``c_e ≈ 2.4 ms``, ``c_i ≈ 120 ms``) and ``N = 20`` that is
-``f* ≈ 37 Hz``. At 0.1 Hz a 50-cycle run simulates 500 s, 1.9e7 explicit increments against
-1,000 HHT increments: implicit by four orders of magnitude.
+(``c_e``, ``c_i``: CPU time of one explicit and one HHT increment, Newton iterations and
+cut-backs included), so explicit wins above ``f* = c_e/(N c_i Δt_stable)``. Measured on the
+12 mm mesh (``Δt_stable ≈ 2.7e-5 s``, ``c_e ≈ 2.3 ms``): an explicit cycle costs ``≈ 72 s/f``
+(f in Hz); an HHT cycle with ``N = 20`` costs 2.9 s at 1 Hz, where the response is
+quasi-static, and 8.6 s at 20 Hz, where inertia and contact dynamics cost Newton iterations
+and cut-backs. So ``f*`` lies between about 8 and 25 Hz, and at 0.1 Hz (500 s of simulated
+time for 50 cycles, 1.9e7 explicit increments) implicit is cheaper by three orders of
+magnitude. How fine the mesh must be depends on how dynamic the response is too: at 1 Hz
+the 30 mm mesh is within 2 % of the reference, at 20 and 50 Hz only 12 mm is. Both prices
+grow with the cycles alike, so the choice is made for the study's 50 cycles and does not
+depend on the ``cycles`` a run asks for (only the expected wall time does). An HHT cycle
+measured at the band's frequency prices the lower frequencies of its band from above.
 
-The numbers in :data:`MESHES` and :data:`TIME_ERRORS` are measurements on the paper scene
-(SAF 6060, Quad4R, 2 cores; ``bench/speed_accuracy_reference.py`` runs the points and
-``bench/speed_accuracy.py`` reduces them to the front and the errors against the Richardson
-extrapolated reference); ``bench/results/speed_accuracy.json`` holds them.
+The numbers in :data:`MESHES` and :data:`MEASURED` come from the paper scene (SAF 6060,
+Quad4R, penalty scale 10): ``python bench/speed_accuracy_reference.py --set all`` runs the
+points (6 cycles each; the B amplitude over the last 3), ``python bench/speed_accuracy.py``
+compares them with the reference (Richardson over the three finest meshes where the observed
+order is credible, else the finest mesh) and writes ``bench/results/speed_accuracy.json``;
+``python bench/speed_accuracy.py --fidelity-table`` prints the two tables below from it.
+Costs are CPU seconds of one core of the shared 2-core machine (load average 8–14 while
+measured, which inflates them against an idle core).
 """
 
 from __future__ import annotations
@@ -51,9 +62,9 @@ class Fidelity:
     reason : str
         One sentence: why this choice (shown in the run's summary).
     expected_error : float, optional
-        Relative error on the pressure at B (the B amplitude) expected from the measured front.
+        Relative error on the pressure at B (the B amplitude), measured at the band's frequency.
     expected_wall_s : float, optional
-        Expected wall time of the run (settle + ``cycles`` cycles) on the measuring machine, s.
+        Expected time of the run (settle + ``cycles`` cycles) on one core, s.
     """
 
     integrator: str
@@ -66,96 +77,153 @@ class Fidelity:
 
 @dataclass(frozen=True)
 class MeshCost:
-    """Measured cost and error of one far-field mesh size on the paper scene.
+    """Measured costs of one far-field mesh size on the paper scene (CPU s of one core).
 
     Attributes
     ----------
     size_m : float
         Far-field element size, m.
-    b_error : float
-        Relative error of the B amplitude against the mesh-converged (Richardson) value.
     stable_step_s : float
-        Explicit stable step during the vibration (× 0.9 safety), s.
-    explicit_increment_s : float
-        Wall time of one explicit increment (outputs included), s.
-    implicit_increment_s : float
-        Wall time of one HHT increment (Newton iterations included), s.
+        Explicit step during the vibration (stable step × 0.9), s.
+    explicit_increment_s, implicit_increment_s : float
+        One explicit / one HHT increment (Newton iterations and outputs included), s.
     settle_s : float
-        Wall time of the quasi-static settle, s.
+        The quasi-static settle, s.
     """
 
     size_m: float
-    b_error: float
     stable_step_s: float
     explicit_increment_s: float
     implicit_increment_s: float
     settle_s: float
 
-    def explicit_cycle_s(self, frequency_hz: float) -> float:
-        """Wall time of one explicit cycle: ``(1/f) / Δt_stable · c_e``, s."""
-        return self.explicit_increment_s / (frequency_hz * self.stable_step_s)
-
-    def implicit_cycle_s(self, increments_per_cycle: int) -> float:
-        """Wall time of one HHT cycle: ``N · c_i``, s."""
+    def cycle_s(self, integrator: str, frequency_hz: float, increments_per_cycle: int | None) -> float:
+        """One cycle: explicit ``(1/f)/Δt_stable · c_e``, implicit ``N · c_i``, s."""
+        if integrator == "explicit":
+            return self.explicit_increment_s / (frequency_hz * self.stable_step_s)
         return increments_per_cycle * self.implicit_increment_s
 
 
-#: Measured meshes, coarse to fine (SAF 6060, 20 Hz B amplitude; see the module docstring).
+@dataclass(frozen=True)
+class Setting:
+    """One measured setting.
+
+    Attributes
+    ----------
+    integrator, mesh_size_m, increments_per_cycle
+        As in :class:`Fidelity`.
+    error : float
+        Relative deviation of the B amplitude from the reference (runs that are the reference
+        are not listed: their own error is not measured).
+    cycle_s : float, optional
+        Measured CPU s of one HHT cycle at the band's frequency (Newton iterations and
+        cut-backs included; lower frequencies cost fewer iterations). Explicit cycles are
+        priced by :meth:`MeshCost.cycle_s`.
+    """
+
+    integrator: str
+    mesh_size_m: float
+    increments_per_cycle: int | None
+    error: float
+    cycle_s: float | None = None
+
+
+#: Measured mesh costs, coarse to fine (``--fidelity-table``; medians over the runs on each mesh).
 MESHES = (
-    MeshCost(0.03, 0.105, 6.3e-5, 1.4e-3, 0.053, 2.4),
-    MeshCost(0.02, 0.072, 4.2e-5, 1.6e-3, 0.084, 2.0),
-    MeshCost(0.012, 0.028, 2.67e-5, 2.4e-3, 0.120, 5.5),
-    MeshCost(0.008, 0.013, 1.8e-5, 5.0e-3, 0.250, 25.0),
+    MeshCost(0.03, 6.27e-05, 0.00176, 0.0649, 2),
+    MeshCost(0.02, 4.33e-05, 0.0017, 0.0965, 2.61),
+    MeshCost(0.012, 2.67e-05, 0.00213, 0.236, 7.3),
 )
 
-#: Relative B-amplitude error of HHT-α (α = −0.05) against explicit on the same mesh:
-#: ``{frequency band upper edge (Hz): {increments per cycle: error}}``. A frequency uses the
+#: ``{band upper edge (Hz): (measured frequency (Hz), settings)}``: a drive frequency uses the
 #: first band whose edge is at or above it (the more dynamic neighbour).
-TIME_ERRORS = {
-    1.0: {10: 0.01, 20: 0.004, 40: 0.002},
-    20.0: {10: 0.03, 20: 0.006, 40: 0.003},
-    math.inf: {10: 0.08, 20: 0.02, 40: 0.006},
+MEASURED = {
+    1.0: (1.0, (
+        Setting('implicit', 0.03, 20, 0.0172, 0.79),
+        Setting('implicit', 0.02, 10, 0.0269, 1.16),
+        Setting('implicit', 0.02, 20, 0.0114, 1.47),
+        Setting('implicit', 0.02, 40, 0.00392, 2.05),
+        Setting('implicit', 0.03, 80, 0.0356, 2.46),
+        Setting('implicit', 0.02, 80, 0.00766, 3.33),
+        Setting('implicit', 0.012, 20, 0.019, 2.86),
+        Setting('implicit', 0.012, 10, 0.0355, 3.19),
+        Setting('implicit', 0.012, 40, 0.00351, 4.05),
+        Setting('implicit', 0.012, 80, 0.000262, 6.21),
+    )),
+    20.0: (20.0, (
+        Setting('explicit', 0.03, None, 0.0554),
+        Setting('implicit', 0.03, 10, 0.0785, 1.73),
+        Setting('explicit', 0.02, None, 0.0411),
+        Setting('implicit', 0.03, 20, 0.066, 2.17),
+        Setting('implicit', 0.03, 40, 0.0542, 2.64),
+        Setting('implicit', 0.02, 20, 0.0542, 3.04),
+        Setting('implicit', 0.02, 10, 0.0644, 3.21),
+        Setting('implicit', 0.02, 40, 0.0419, 3.67),
+        Setting('explicit', 0.012, None, 0.0178),
+        Setting('implicit', 0.012, 20, 0.0204, 8.65),
+        Setting('implicit', 0.012, 10, 0.0289, 9.63),
+    )),
+    math.inf: (50.0, (
+        Setting('explicit', 0.03, None, 0.222),
+        Setting('explicit', 0.02, None, 0.191),
+        Setting('explicit', 0.012, None, 0.00908),
+        Setting('implicit', 0.02, 10, 0.186, 4.75),
+        Setting('implicit', 0.02, 20, 0.174, 5.24),
+        Setting('implicit', 0.012, 10, 0.127, 16.4),
+    )),
 }
 
-#: What ``quick`` runs use: the coarsest mesh and 10 HHT increments a cycle.
-QUICK_MESH_SIZE = 0.03
-QUICK_INCREMENTS = 10
-#: The cycles the expected wall time is given for by default (the study's).
+#: The cycles the choice is priced for (the study's).
 STUDY_CYCLES = 50
 
 
-def _time_errors(frequency_hz: float) -> dict[int, float]:
-    for edge in sorted(TIME_ERRORS):
+def mesh_cost(size_m: float) -> MeshCost:
+    """The measured costs of mesh ``size_m``."""
+    for mesh in MESHES:
+        if math.isclose(mesh.size_m, size_m):
+            return mesh
+    raise InputError(f"mesh_size = {size_m!r} is not allowed: must be one of the measured "
+                     f"{', '.join(f'{m.size_m:g}' for m in MESHES)}")
+
+
+def band(frequency_hz: float) -> tuple[float, tuple[Setting, ...]]:
+    """The measured frequency and the settings that ``frequency_hz`` uses."""
+    for edge in sorted(MEASURED):
         if frequency_hz <= edge:
-            return TIME_ERRORS[edge]
+            return MEASURED[edge]
     raise AssertionError("the last band is unbounded")
 
 
-def _increments_for(frequency_hz: float, budget: float) -> tuple[int, float] | None:
-    """Fewest tabulated HHT increments per cycle whose time error is ≤ ``budget``."""
-    for n, error in sorted(_time_errors(frequency_hz).items()):
-        if error <= budget:
-            return n, error
-    return None
+def run_cost_s(setting: Setting, frequency_hz: float, cycles: int) -> float:
+    """Settle plus ``cycles`` cycles of ``setting`` at ``frequency_hz``, CPU s."""
+    mesh = mesh_cost(setting.mesh_size_m)
+    return mesh.settle_s + cycles * _cycle_s(setting, frequency_hz)
+
+
+def _cycle_s(setting: Setting, frequency_hz: float) -> float:
+    if setting.cycle_s is not None:
+        return setting.cycle_s
+    return mesh_cost(setting.mesh_size_m).cycle_s(setting.integrator, frequency_hz,
+                                                  setting.increments_per_cycle)
 
 
 def choose_fidelity(frequency_hz: float, *, cushion: str = "saf6060", target: float = 0.02,
                     quick: bool = False, cycles: int = STUDY_CYCLES) -> Fidelity:
-    """The cheapest measured integrator, mesh and step whose expected error is within ``target``.
+    """The cheapest measured setting whose error on the B amplitude is within ``target``.
 
     Parameters
     ----------
     frequency_hz : float
         Drive frequency f > 0, Hz.
     cushion : str
-        Cushion name (``"saf6060"``, ``"elastic15000"``, ``"elastic20000"``); the measured
-        tables are of SAF 6060 and are used for every cushion.
+        ``"saf6060"``, ``"elastic15000"`` or ``"elastic20000"``; the tables are measured on
+        SAF 6060 and serve every cushion.
     target : float
-        Accepted relative error on the pressure at B, in (0, 1).
+        Accepted relative error on the B amplitude, in (0, 1).
     quick : bool
-        The coarsest mesh with HHT or explicit by the same cost comparison, ignoring ``target``.
+        The cheapest setting on the coarsest mesh, whatever its error.
     cycles : int
-        Cycles the expected wall time is for (the choice itself does not depend on it).
+        Cycles the expected wall time is for.
 
     Returns
     -------
@@ -164,7 +232,8 @@ def choose_fidelity(frequency_hz: float, *, cushion: str = "saf6060", target: fl
     Raises
     ------
     InputError
-        Bad ``frequency_hz``, ``cushion``, ``target`` or ``cycles``.
+        Bad ``frequency_hz``, ``cushion``, ``target`` or ``cycles``, or a target no measured
+        setting reaches.
 
     Examples
     --------
@@ -178,45 +247,41 @@ def choose_fidelity(frequency_hz: float, *, cushion: str = "saf6060", target: fl
     check_range("target", target, 0.0, 1.0, low_open=True, high_open=True)
     check_range("cycles", cycles, 0)
     f = float(frequency_hz)
+    measured_at, settings = band(f)
+    price = lambda s: run_cost_s(s, f, STUDY_CYCLES)  # noqa: E731
     if quick:
-        mesh = next(m for m in MESHES if m.size_m == QUICK_MESH_SIZE)
-        return _cheaper(mesh, f, QUICK_INCREMENTS, _time_errors(f)[QUICK_INCREMENTS], cycles,
-                        "quick run: the coarsest mesh")
-    for mesh in MESHES:                      # coarse to fine: the first that fits is cheapest
-        if mesh.b_error > target:
-            continue
-        hht = _increments_for(f, target - mesh.b_error)
-        if hht is None:
-            return _explicit(mesh, f, cycles, f"mesh {mesh.size_m:g} m is the coarsest within "
-                             f"{target:.1%} on the B pressure and no tabulated HHT step fits "
-                             "the rest of the target")
-        return _cheaper(mesh, f, hht[0], hht[1], cycles,
-                        f"mesh {mesh.size_m:g} m is the coarsest within {target:.1%} on the "
-                        "B pressure")
-    finest = MESHES[-1]
-    raise InputError(f"target = {target!r} is not allowed: the finest measured mesh "
-                     f"({finest.size_m:g} m) reaches {finest.b_error:.1%}; must be >= "
-                     f"{finest.b_error:g}")
+        coarsest = max(s.mesh_size_m for s in settings)
+        chosen = min((s for s in settings if s.mesh_size_m == coarsest), key=price)
+        why = "quick run: the cheapest measured setting on the coarsest mesh"
+    else:
+        within = [s for s in settings if s.error <= target]
+        if not within:
+            best = min(s.error for s in settings)
+            raise InputError(f"target = {target!r} is not allowed: the best setting measured at "
+                             f"{measured_at:g} Hz reaches {best:.2%}; must be >= {best:.4g}")
+        chosen = min(within, key=price)
+        why = (f"the cheapest setting measured at {measured_at:g} Hz within {target:.1%} on the "
+               f"B amplitude ({chosen.error:.1%})")
+    return _fidelity(chosen, f, cycles, why)
 
 
-def _explicit(mesh: MeshCost, f: float, cycles: int, why: str) -> Fidelity:
-    wall = mesh.settle_s + cycles * mesh.explicit_cycle_s(f)
-    return Fidelity("explicit", mesh.size_m, None,
-                    f"explicit central differences: {why}.", mesh.b_error, wall)
-
-
-def _cheaper(mesh: MeshCost, f: float, n: int, time_error: float, cycles: int,
-             why: str) -> Fidelity:
-    explicit, implicit = mesh.explicit_cycle_s(f), mesh.implicit_cycle_s(n)
-    switch = mesh.explicit_increment_s / (n * mesh.implicit_increment_s * mesh.stable_step_s)
-    if explicit <= implicit:
-        return Fidelity("explicit", mesh.size_m, None,
-                        f"explicit central differences: {why}, and at {f:g} Hz a cycle costs "
-                        f"{explicit:.3g} s explicit against {implicit:.3g} s with {n} HHT "
-                        f"increments (explicit wins above {switch:.3g} Hz).",
-                        mesh.b_error, mesh.settle_s + cycles * explicit)
-    return Fidelity("implicit", mesh.size_m, n,
-                    f"HHT with {n} increments a cycle: {why}, and at {f:g} Hz a cycle costs "
-                    f"{implicit:.3g} s against {explicit:.3g} s explicit (implicit wins below "
-                    f"{switch:.3g} Hz).",
-                    mesh.b_error + time_error, mesh.settle_s + cycles * implicit)
+def _fidelity(s: Setting, f: float, cycles: int, why: str) -> Fidelity:
+    mesh = mesh_cost(s.mesh_size_m)
+    if s.integrator == "explicit":
+        method = f"explicit central differences on the {1e3 * s.mesh_size_m:g} mm mesh"
+        own = _cycle_s(s, f)
+        hht = [h for h in band(f)[1] if h.integrator == "implicit"
+               and h.mesh_size_m == s.mesh_size_m]
+        if hht:
+            best = min(hht, key=lambda h: h.cycle_s)
+            versus = f"{best.cycle_s:.3g} s with {best.increments_per_cycle} HHT increments"
+        else:
+            versus = f"{mesh.cycle_s('implicit', f, 20):.3g} s with 20 HHT increments"
+    else:
+        n = s.increments_per_cycle
+        method = f"HHT with {n} increments a cycle on the {1e3 * s.mesh_size_m:g} mm mesh"
+        own, other = _cycle_s(s, f), mesh.cycle_s("explicit", f, None)
+        versus = f"{other:.3g} s explicit"
+    reason = f"{method}: {why}, one {f:g} Hz cycle costing {own:.3g} s against {versus}."
+    return Fidelity(s.integrator, s.mesh_size_m, s.increments_per_cycle, reason, s.error,
+                    run_cost_s(s, f, cycles))

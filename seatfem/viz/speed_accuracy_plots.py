@@ -93,11 +93,13 @@ def error_cost_figure(points: list[dict], front: list[str], figure: str, title: 
     ax.scatter([], [], color="w", edgecolor="k", marker="s", label="HHT/N: N increments a cycle")
     ax.set_xscale("log")
     ax.set_yscale("log")
+    costs = [p["cost_s"] for p in points if figure in p["errors"]]
+    ax.set_xlim(min(costs) / 1.3, max(costs) * 2.0)     # room for the labels on the right
     ax.set_xlabel("CPU time of the run, s (one core; the wall time on an idle core)")
     ax.set_ylabel(f"relative error of the {what or figure}")
     ax.set_title(f"Speed versus accuracy, SAF 6060, {title}")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8, loc="upper right")
+    ax.legend(fontsize=8, loc="lower left")
     return _save(fig, path, caption)
 
 
@@ -152,6 +154,16 @@ def run_cost_figure(fits: dict, path: Path, caption: str = "") -> Path:
     return _save(fig, path, caption)
 
 
+def _other_codes(data: dict) -> str:
+    """``; @code: ...`` for the points of other codes, with their control's cost ratio."""
+    speeds = data.get("code_speed") or {}
+    if not speeds:
+        return ""
+    text = ", ".join(f"{name} took {ratio:.2f}× the CPU time of {data.get('main_code')}"
+                     for name, ratio in speeds.items())
+    return f" (@code: ran on that later code, red edge: Tri3; its control {text})"
+
+
 def speed_accuracy_figures(out: Path, quick: bool = False,
                            results_dir: Path | None = None) -> list[Path]:
     """Every speed-accuracy chart into ``out`` from ``results_dir`` (default
@@ -175,7 +187,8 @@ def speed_accuracy_figures(out: Path, quick: bool = False,
                        f"{ref.get('value', float('nan')):.4g} Pa ({ref.get('behaviour', '?')} over "
                        f"meshes {ref.get('sizes')}, uncertainty {ref.get('uncertainty', 0):.1%}); "
                        f"{data['cycles']} cycles per point, steady figures over the last 3; "
-                       "one run per point.")
+                       "one run per point; the front is drawn over the main code's points"
+                       + _other_codes(data) + ".")
             written.append(error_cost_figure(points, data["fronts"][case], figure, title,
                                              out / f"speed_accuracy_{name}.png",
                                              data["target"], chosen, caption, what,
