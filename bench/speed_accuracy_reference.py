@@ -28,7 +28,10 @@ are long); the wall times are of this machine under whatever load it had, writte
 load average, and the process's CPU time (``time.process_time``) is kept beside them: on a
 machine shared with other work it is the steadier measure of what the run costs (it equals
 the wall time on an idle core, the benches pinning BLAS to one thread). The settle's CPU time
-is the run's CPU time up to its first vibration output, less one output interval's share. Run: ``nice -n 10 python bench/speed_accuracy_reference.py --set reference``.
+is the run's CPU time up to its first vibration output, less one output interval's share.
+
+Run: ``nice -n 10 python bench/speed_accuracy_reference.py --set reference`` (or ``sweep``,
+``all``, ``variants``; ``--reverse`` for a second sweep sharing the file).
 """
 
 from __future__ import annotations
@@ -136,7 +139,8 @@ def run_point(p: dict) -> dict:
     vibration = s["peaks"].get("vibration", {})
     mises = vibration.get("mises_IT_Pa", s["peaks"]["settle"]["mises_IT_Pa"])
     return {**p, "wall_s": wall, "settle_wall_s": s["wall_s"]["settle"],
-            "cpu_s": cpu, "settle_cpu_s": cpu - vibration_cpu, "load_average": load, "cells": s["mesh"]["cells"], "dofs": s["mesh"]["dofs"],
+            "cpu_s": cpu, "settle_cpu_s": cpu - vibration_cpu, "load_average": load,
+            "cells": s["mesh"]["cells"], "dofs": s["mesh"]["dofs"],
             "increments": s["step_sizes"]["vibration"].get("increments", 0),
             "settled_pressure_B_Pa": s["settled"]["pressure_B_Pa"],
             "settled_mises_IT_Pa": s["settled"]["mises_IT_Pa"],

@@ -97,7 +97,8 @@ class MeshCost:
     implicit_increment_s: float
     settle_s: float
 
-    def cycle_s(self, integrator: str, frequency_hz: float, increments_per_cycle: int | None) -> float:
+    def cycle_s(self, integrator: str, frequency_hz: float,
+                increments_per_cycle: int | None) -> float:
         """One cycle: explicit ``(1/f)/Δt_stable · c_e``, implicit ``N · c_i``, s."""
         if integrator == "explicit":
             return self.explicit_increment_s / (frequency_hz * self.stable_step_s)

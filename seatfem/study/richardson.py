@@ -22,7 +22,8 @@ When the differences change sign (oscillatory), do not shrink fast enough for a 
 order (``p ≤ 0``), or give an order outside a credible band (default 0.5 ≤ p ≤ 4: a lower order
 extrapolates far beyond the data, a higher one is three nearly equal values read as
 convergence; either says the sizes are not yet in the asymptotic range), there is no
-extrapolation: the finest value is kept and its uncertainty is the fine pair's difference with the same safety factor,
+extrapolation: the finest value is kept and its uncertainty is the fine pair's difference
+with the same safety factor,
 ``F_s |ε21/φ1|``; the relative spread of all three values is kept beside it (``spread``), as
 the coarsest value of a non-asymptotic sequence may be far off.
 

@@ -58,7 +58,8 @@ def error_cost_figure(points: list[dict], front: list[str], figure: str, title: 
                       caption: str = "", what: str = "", uncertainty: float = 0.0) -> Path:
     """Error on ``figure`` against cost (CPU s) for ``points`` (dicts with ``label``,
     ``integrator``, ``mesh_size_m``, ``cost_s`` and ``errors``), the front (labels, cheap to
-    dear) joined by a line, the target as a horizontal line, errors below 0.1 % at 0.1 %, ``chosen`` ringed; ``what`` names
+    dear) joined by a line, the target as a horizontal line, errors below 0.1 % at 0.1 %,
+    ``chosen`` ringed; ``what`` names
     the quantity on the y axis; errors below the reference's ``uncertainty`` lie in a grey
     band (the reference cannot tell them apart)."""
     fig, ax = _figure()
