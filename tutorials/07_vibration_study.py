@@ -26,6 +26,8 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 
+from seatfem.integrators.static import Static
+from seatfem.model import Model
 from seatfem.scene import PaperScene
 from seatfem.study import Cushion, build_seat_model
 from seatfem.study.claims import check_claims
@@ -155,8 +157,11 @@ plt.show()
 # Far below resonance ($r \ll 1$, $T \approx 1$) this is the *quasi-static* answer: the body
 # rides the base, and the only change is the inertial load $m\omega^2 A$ — at 1 Hz and
 # $A$ = 3 mm, 1.2 % of the weight. To measure $k$ (and so $\omega_n$) and the quasi-static
-# $\Delta p_B$ without the proportionality assumption, settle SAF 6060 twice more with gravity
-# $g(1 \pm \omega^2A/g)$: that is the load the body feels at the extremes of a slow cycle.
+# $\Delta p_B$ without the proportionality assumption, load the settled SAF 6060 scene as a
+# slow cycle does: from the settled state, one static step of a quarter period (mean to peak)
+# with gravity $g(1 + \omega^2A/g)$, and one with $g(1 - \omega^2A/g)$. Starting both from the
+# settled state matters: with friction the answer depends on the path, and this is the path
+# of the vibration (two fresh settles at the two loads would each take their own).
 
 # +
 saf_1hz = summaries.get(("saf6060", 1.0))
@@ -165,23 +170,31 @@ scene = PaperScene()
 g, A, f_check = scene.gravity_m_s2, scene.base_amplitude_m, 1.0
 epsilon = (2 * math.pi * f_check) ** 2 * A / g
 
-
-def settled_reading(gravity: float):
-    seat = build_seat_model(PaperScene(gravity_m_s2=gravity), Cushion.SAF6060, mesh_size=mesh_size)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        s = settle(seat).solution
-    return seat, SeatSensors(seat).read(s.q, s.system_state, time=s.time)
+seat = build_seat_model(scene, Cushion.SAF6060, mesh_size=mesh_size)
+with warnings.catch_warnings():
+    warnings.simplefilter("ignore")
+    at_rest = settle(seat).solution
+sensors = SeatSensors(seat)
 
 
-(heavy_seat, heavy), (light_seat, light) = settled_reading(g * (1 + epsilon)), settled_reading(g * (1 - epsilon))
-stiffness = (heavy_seat.weight_N - light_seat.weight_N) / (light.it_displacement_y_m - heavy.it_displacement_y_m)
-mass = heavy_seat.body_mass_kg
+def loaded_reading(factor: float):
+    """Sensors after a quarter-period static step from the settled state with gravity × factor."""
+    loaded = Model(seat.mesh, seat.model.bodies, rigid_bodies=seat.model.rigid_bodies,
+                   contacts=seat.model.contacts, dirichlet=list(seat.dirichlet),
+                   gravity=(0.0, -g * factor))
+    end = at_rest.time + 0.25 / f_check
+    result = Static(loaded, steps=1).solve(end, t0=at_rest.time, q0=at_rest.q, state=at_rest.system_state)
+    return sensors.read(result.q, result.state, time=end)
+
+
+heavy, light = loaded_reading(1 + epsilon), loaded_reading(1 - epsilon)
+mass = seat.body_mass_kg
+stiffness = 2 * epsilon * seat.weight_N / (light.it_displacement_y_m - heavy.it_displacement_y_m)
 f_n = math.sqrt(stiffness / mass) / (2 * math.pi)
 quasi_static = 0.5 * (heavy.pressure_B_Pa - light.pressure_B_Pa)
 p_settled = saf_1hz["settled"]["pressure_B_Pa"]
 print(f"ω²A/g at 1 Hz = {epsilon:.4f}; body {mass:.1f} kg on k = {stiffness / 1e3:.1f} kN/m (per metre of "
-      f"depth): f_n = {f_n:.2f} Hz")
+      f"depth, at the rate of a 1 Hz cycle): f_n = {f_n:.2f} Hz")
 print(f"quasi-static Δp_B = {quasi_static:.1f} Pa (proportional estimate p_B ω²A/g = {p_settled * epsilon:.1f} Pa)")
 # -
 
@@ -197,8 +210,8 @@ def transmissibility(r, zeta):
 freqs = np.geomspace(0.1, 60.0, 200)
 plt.figure(figsize=(8, 4.5))
 for zeta, style in ((0.1, "k--"), (0.3, "k:")):
-    model = quasi_static * (freqs / f_check) ** 2 * transmissibility(freqs / f_n, zeta) / transmissibility(f_check / f_n, zeta)
-    plt.loglog(freqs, model, style, lw=1, label=f"rigid body on a spring, ζ = {zeta} (SAF 6060)")
+    curve = quasi_static * (freqs / f_check) ** 2 * transmissibility(freqs / f_n, zeta) / transmissibility(f_check / f_n, zeta)
+    plt.loglog(freqs, curve, style, lw=1, label=f"rigid body on a spring, ζ = {zeta} (SAF 6060)")
 amplitudes = {}
 for cushion, marker in zip(Cushion, "os^"):
     points = sorted((f, steady_amplitude(history(study_dir / Case(cushion, f).name), f, settle_time))
@@ -264,9 +277,10 @@ print(f"p_B ω²A/g · T(r, ζ = 0) at 20 Hz = {undamped_20hz:.0f} Pa; the paper
 # **The checked number.** At 1 Hz, far below the body's resonance, the steady amplitude of the
 # pressure at B must equal the quasi-static value times the rigid-body transmissibility
 # $T(f/f_n)$, within 10 % (the HHT step error at this fidelity is about 1 %; the rest allows for
-# the foam being stiffer at 1 Hz than in the long-term settles that gave $k$, and for the
-# pressure not being exactly linear in the load). At $r \approx 0.3$ the damping hardly
-# matters: $T$ = 1.12 for $\zeta$ = 0 and for 0.2 alike.
+# the body not being rigid, for the viscoelastic stiffness over a quarter period standing in
+# for the stiffness of a whole cycle, and for the pressure not being exactly linear in the
+# load). At $r \approx 0.3$ the damping hardly matters: $T$ differs by less than 1 % between
+# $\zeta$ = 0 and 0.2.
 
 measured = amplitudes["saf6060"][1.0]
 expected = quasi_static * transmissibility(f_check / f_n, 0.2)
