@@ -133,7 +133,7 @@ class Setting:
 MESHES = (
     MeshCost(0.03, 6.27e-05, 0.00176, 0.0649, 2),
     MeshCost(0.02, 4.33e-05, 0.0017, 0.0965, 2.61),
-    MeshCost(0.012, 2.67e-05, 0.00213, 0.236, 7.3),
+    MeshCost(0.012, 2.67e-05, 0.00213, 0.282, 7.3),
 )
 
 #: ``{band upper edge (Hz): (measured frequency (Hz), settings)}``: a drive frequency uses the
@@ -170,6 +170,7 @@ MEASURED = {
         Setting('explicit', 0.012, None, 0.00908),
         Setting('implicit', 0.02, 10, 0.186, 4.75),
         Setting('implicit', 0.02, 20, 0.174, 5.24),
+        Setting('implicit', 0.012, 20, 0.0613, 14.7),
         Setting('implicit', 0.012, 10, 0.127, 16.4),
     )),
 }
