@@ -44,9 +44,9 @@ def _figure():
     return plt.subplots(figsize=(SIZE_PX[0] / DPI, SIZE_PX[1] / DPI), dpi=DPI)
 
 
-def _save(fig, path: Path, caption: str) -> Path:
+def _save(fig, path: Path, caption: str, right: float = 0.97) -> Path:
     fig.text(0.01, 0.01, textwrap.fill(caption, 150), ha="left", va="bottom", fontsize=8)
-    fig.subplots_adjust(bottom=0.17, top=0.92, left=0.09, right=0.97)
+    fig.subplots_adjust(bottom=0.17, top=0.92, left=0.09, right=right)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=DPI)
     plt.close(fig)
@@ -128,7 +128,7 @@ def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Pat
     ax.legend(lines[0][0] + lines[1][0], lines[0][1] + lines[1][1], fontsize=9, loc="upper center")
     ax.set_title("Cost of one explicit central-difference increment")
     ax.grid(True, which="both", alpha=0.3)
-    return _save(fig, path, caption)
+    return _save(fig, path, caption, right=0.92)          # room for the right axis
 
 
 def run_cost_figure(fits: dict, path: Path, caption: str = "") -> Path:
@@ -153,6 +153,10 @@ def run_cost_figure(fits: dict, path: Path, caption: str = "") -> Path:
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=9)
     return _save(fig, path, caption)
+
+
+def _number(value) -> str:
+    return f"{value:.2g}" if isinstance(value, (int, float)) else str(value)
 
 
 def _other_codes(data: dict) -> str:
@@ -198,8 +202,10 @@ def speed_accuracy_figures(out: Path, quick: bool = False,
             written.append(run_cost_figure(data["fits"], out / "run_cost.png", where + "."))
     throughput = results / "explicit_throughput.json"
     if throughput.exists():
+        info = json.loads(throughput.read_text())
         written.append(explicit_cost_figure(
-            json.loads(throughput.read_text()), out / "explicit_cost.png",
-            f"Data: `{THROUGHPUT_COMMAND}` (bench/results/explicit_throughput.json); pure numpy, "
-            "one core, median of the repeats."))
+            info, out / "explicit_cost.png",
+            f"Data: `{THROUGHPUT_COMMAND}` (bench/results/explicit_throughput.json, code "
+            f"{info.get('code', '?')}, load average {_number(info.get('load_average_1min'))}); pure "
+            "numpy, one core, median of the repeats."))
     return written
