@@ -42,6 +42,11 @@ RESULTS = ROOT / "bench" / "results" / "speed_accuracy.json"   # the measured ru
 MEASURED = (json.loads(RESULTS.read_text()) if RESULTS.exists()  # written by bench/speed_accuracy.py
             else {"points": {}, "fronts": {}, "cycles": 0})
 FIGURE = "steady_amplitude_B_Pa"                               # the error that the choice is judged by
+
+
+def standard(point):
+    """A benchmark run with the study's element and penalty (the settings choose_fidelity prices)."""
+    return point["element"] == "quad" and point["penalty_scale"] == 10.0
 # -
 
 # ## 1. Where the time goes
@@ -193,7 +198,7 @@ plt.figure(figsize=(10, 4))
 plt.loglog(ns, period_error, "o-", label="oscillator: period error per cycle (theory)")
 plt.loglog(ns, decay, "s-", label="oscillator: amplitude lost per cycle (theory)")
 for case in ("1", "20", "50"):
-    hht = [p for p in MEASURED["points"].get(case, []) if p["integrator"] == "implicit"
+    hht = [p for p in MEASURED["points"].get(case, []) if p["integrator"] == "implicit" and standard(p)
            and p["errors"].get(FIGURE, 0.0) > 0.0]
     for size in sorted({p["mesh_size_m"] for p in hht}):
         mine = sorted((p["increments_per_cycle"], p["errors"][FIGURE]) for p in hht if p["mesh_size_m"] == size)
@@ -206,10 +211,13 @@ plt.show()
 # -
 
 # The oscillator's errors fall as $N^{-2}$ (a second-order scheme): twenty increments a cycle
-# leave a period error near 1 %. The seat's measured errors (HHT runs of the benchmark, against
-# the mesh-converged reference) hardly fall with $N$: on a coarse mesh they are mostly the
-# *mesh's* error, which no time step removes. More increments pay only once the mesh is fine
-# enough — accuracy has to be bought in space and in time together.
+# leave a period error near 1 %. Read the seat's lines against them. At 1 Hz on a fine enough
+# mesh the errors fall with $N$ much as theory says. At 20 Hz on the coarse meshes they hardly
+# fall: there the *mesh's* error dominates, and no time step removes it. At 50 Hz HHT stays
+# far from the reference even at 20 increments a cycle: the pressure under the IT has content
+# faster than the drive, which a few increments a cycle cannot follow (central differences,
+# with hundreds of increments a cycle for stability's sake, resolve it as a by-product).
+# Accuracy has to be bought in space and in time together.
 #
 # ## 4. The Pareto front of the measured runs
 #
@@ -228,7 +236,8 @@ if not cases:
 else:
     fig, axes = plt.subplots(1, len(cases), figsize=(4.5 * len(cases), 4), squeeze=False)
     for ax, case in zip(axes[0], cases):
-        points = [p for p in results["points"][case] if p["errors"].get(FIGURE, 0.0) > 0.0]
+        points = [p for p in results["points"][case]
+                  if standard(p) and "@" not in p["label"] and p["errors"].get(FIGURE, 0.0) > 0.0]
         front = set(results["fronts"][case])
         for integrator, marker in (("explicit", "o"), ("implicit", "^")):
             mine = [p for p in points if p["integrator"] == integrator]
@@ -250,8 +259,9 @@ else:
     print(f"{results['cycles']} cycles a run, measured at a load average of about {load:.1f}")
 # -
 
-# The finest mesh anchors the reference, so its own error is not measurable and it is left out
-# of the plot. Along the front the error falls about as fast as the cost rises: accuracy is
+# Shown: the runs with the study's element (Quad4R) and penalty (10 M/h); the benchmark's
+# variants (triangles, other penalties, reruns) are in the file too. The finest mesh anchors the
+# reference, so its own error is not measurable and it is left out of the plot. Along the front the error falls about as fast as the cost rises: accuracy is
 # bought with the mesh, and the integrator decides how cheaply a mesh is run. Points off the
 # front are never worth choosing: they cost more than a front point of the same error.
 #
@@ -274,7 +284,8 @@ for mesh, colour in zip(MESHES, ("C0", "C1", "C2", "C3", "C4")):
 colours = {m.size_m: c for m, c in zip(MESHES, ("C0", "C1", "C2", "C3", "C4"))}
 for case, points in MEASURED["points"].items():
     for p in points:
-        if case == "settle" or p["cycle_cost_s"] is None or (p["integrator"] == "implicit" and p["increments_per_cycle"] != 20):
+        if (case == "settle" or not standard(p) or p["cycle_cost_s"] is None
+                or (p["integrator"] == "implicit" and p["increments_per_cycle"] != 20)):
             continue
         plt.loglog(float(case), p["cycle_cost_s"], "o" if p["integrator"] == "explicit" else "^",
                    color=colours.get(p["mesh_size_m"], "k"), mfc="none", ms=7)
@@ -309,9 +320,27 @@ print("why, at 20 Hz:", choices[20.0].reason)
 # At 0.1 Hz a 50-cycle run lasts 500 s of simulated time: millions of explicit increments
 # against a thousand HHT ones, so implicit wins by orders of magnitude. At the high
 # frequencies a cycle is short, few explicit increments cover it, and HHT would need many
-# increments a cycle, each a Newton solve, to follow the response: explicit wins. The mesh
-# follows from the target, because the spatial error of the B pressure is the larger part of
-# the error at every frequency.
+# increments a cycle, each a Newton solve, to follow the response: explicit wins. The mesh is
+# chosen per frequency band too: a slow, nearly quasi-static response tolerates a coarser mesh
+# than a fast one.
+#
+# One warning about reading a table of measured errors: errors of space and time can have
+# opposite signs and cancel. Compare a chosen HHT setting with the same mesh at the most
+# increments measured, where the time error is nearly gone, to see the mesh's own share:
+
+for f, c in choices.items():
+    if c.integrator != "implicit":
+        continue
+    same_mesh = [p for p in MEASURED["points"].get(f"{f:g}", []) if p["integrator"] == "implicit"
+                 and standard(p) and math.isclose(p["mesh_size_m"], c.mesh_size_m) and FIGURE in p["errors"]]
+    if same_mesh:
+        finest_step = max(same_mesh, key=lambda p: p["increments_per_cycle"])
+        print(f"{f:g} Hz: chosen HHT/{c.increments_per_cycle} on {c.mesh_size_m * 1e3:g} mm, error "
+              f"{c.expected_error:.1%}; the same mesh with {finest_step['increments_per_cycle']} increments: "
+              f"{finest_step['errors'][FIGURE]:.1%}")
+
+# When the second number is the larger, the chosen setting's small error is partly a
+# cancellation: it holds for the case that was measured, and may not for a neighbouring one.
 #
 # **The checked numbers.** The model's stable-step estimate is a safe bound (between 0.5 and 1
 # of $2/\omega_{max}$) on the settled seat and in the verification record of a Quad4R block;
@@ -323,7 +352,7 @@ print(f"{record.name}: {record.computed:.3f} (must lie in [0.5, 1]), passed {rec
 checked = []
 for f, c in choices.items():
     same = [p for p in MEASURED["points"].get(f"{f:g}", []) if p["integrator"] == c.integrator
-            and math.isclose(p["mesh_size_m"], c.mesh_size_m)
+            and standard(p) and "@" not in p["label"] and math.isclose(p["mesh_size_m"], c.mesh_size_m)
             and p["increments_per_cycle"] == c.increments_per_cycle and FIGURE in p["errors"]]
     for p in same:
         if p["errors"][FIGURE] == 0.0:
