@@ -14,6 +14,7 @@ import time as clock
 from dataclasses import replace
 
 from seatfem.analysis import Analysis, Step
+from seatfem.errors import NumericalFailure
 from seatfem.integrators.central_difference import CentralDifference
 from seatfem.integrators.energy import EnergyBalance
 from seatfem.integrators.newmark import HHT
@@ -103,6 +104,7 @@ class Vibration:
         reading = self.sensors.read(solution.q, solution.system_state, qddot=solution.qddot,
                                     time=solution.time)
         self.rows.append(history_row("vibration", solution, reading))
+        check_it_above_base(self.seat.scene, reading.it_displacement_y_m, solution)
         sizes = self.step_sizes
         sizes["increments"] = solution.increment - self.rows[0]["increment"]
         chunk_end = solution.time >= self.chunk_end(self.chunks_done + 1) - 1e-9 * self.chunk
@@ -139,3 +141,19 @@ class Vibration:
         """``history.csv`` (every row so far) and ``fields.pvd``, atomically."""
         atomic_write_text(self.out / "history.csv", history_csv(self.rows))
         self.frames.write_collection()
+
+
+def check_it_above_base(scene, it_displacement_y_m: float, solution: SolutionState) -> None:
+    """Stop the run if the IT has passed through the cushion: its lowest point below the lowest
+    position of the moving base, ``y_IT − r_IT < y_bottom − A``.
+
+    Contact that lets go (the body falling through the cushion) conserves energy, so the energy
+    check alone does not catch it; this does, with the time and step. The history rows up to
+    this one are kept.
+    """
+    lowest = scene.it_centre[1] + it_displacement_y_m - scene.it_radius_m
+    floor = scene.cushion_bottom_y_m - scene.base_amplitude_m
+    if lowest < floor:
+        raise NumericalFailure(f"the IT passed through the cushion: its lowest point is at "
+                               f"y = {lowest:.4g} m, below the base's lowest position {floor:.4g} m "
+                               "(contact lost)", time=solution.time, step=solution.increment)
