@@ -131,6 +131,26 @@ STUDY_ENTRIES = (
      "directory's claims.md)"),
 )
 
+def _speed_accuracy(out: Path, quick: bool) -> list:
+    from seatfem.viz.speed_accuracy_plots import speed_accuracy_figures
+
+    return speed_accuracy_figures(out, quick)
+
+
+_SWEEP = "measured by `python bench/speed_accuracy_reference.py --set all && python bench/speed_accuracy.py` (bench/results/)"
+SPEED_ACCURACY_ENTRIES = (
+    ("speed_accuracy_settle.png", f"error of the settled pressure at B against CPU time, log-log, with "
+     f"the Pareto front; {_SWEEP}"),
+    ("speed_accuracy_1hz.png", f"error of the B amplitude against CPU time at 1 Hz with the front and "
+     f"what --integrator auto picks; {_SWEEP}"),
+    ("speed_accuracy_20hz.png", f"the same at 20 Hz; {_SWEEP}"),
+    ("speed_accuracy_50hz.png", f"the same at 50 Hz; {_SWEEP}"),
+    ("run_cost.png", f"CPU time per cycle (explicit, HHT) and of the settle against mesh size, with "
+     f"fitted exponents; {_SWEEP}"),
+    ("explicit_cost.png", "explicit increment cost per element-cycle against element count, 1k-100k; "
+     "measured by `python bench/explicit_throughput.py --repeats 3` (bench/results/)"),
+)
+
 _CUSHIONS = (("saf6060", "SAF 6060"), ("elastic15000", "Elastic 15000"), ("elastic20000", "Elastic 20000"))
 
 FIGURES = (
@@ -153,7 +173,7 @@ FIGURES = (
     FigureGroup((("vibration_saf6060_20hz.gif", "one 20 Hz vibration cycle from the settled state on "
                   "SAF 6060: von Mises beside the A/B/C pressures with a moving time cursor"),), _cycle),
     FigureGroup(STUDY_ENTRIES, _study),
-    # --- speed-versus-accuracy figures: the lead adds their FigureGroup here ---
+    FigureGroup(SPEED_ACCURACY_ENTRIES, _speed_accuracy),
 )
 
 

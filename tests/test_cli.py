@@ -14,8 +14,10 @@ def run_cli(*args):
     return subprocess.run([sys.executable, "-m", "seatfem.cli", *args], capture_output=True, text=True)
 
 
-def test_figures_writes_every_figure_and_the_index(tmp_path):
+def test_figures_writes_every_figure_and_the_index(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)                       # the study runs go to ./runs/study_quick
     assert main(["figures", "--quick", "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "runs" / "study_quick" / "study.json").exists()
     names = [name for group in FIGURES for name in group.files]
     for name in names:
         data = (tmp_path / name).read_bytes()

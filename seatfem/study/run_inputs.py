@@ -157,7 +157,7 @@ def implicit_sampling(requested: int | None, sampling: Sampling) -> tuple[Sampli
 
 
 def resolve_fidelity(options: Options, frequency_hz: float, cushion: Cushion,
-                     mesh_size: float | None, quick: bool) -> dict:
+                     mesh_size: float | None, quick: bool, cycles: int = 50) -> dict:
     """The fidelity of the run as a dict: ``requested`` (what was asked), ``integrator``,
     ``mesh_size_m``, ``increments_per_cycle``, ``reason``, ``expected_error``,
     ``expected_wall_s`` and ``overridden`` (the chooser's values the caller replaced).
@@ -172,7 +172,7 @@ def resolve_fidelity(options: Options, frequency_hz: float, cushion: Cushion,
     from seatfem.study.fidelity import choose_fidelity    # composes runs: imported when asked
 
     chosen = choose_fidelity(frequency_hz, cushion=cushion.value,
-                             target=options.accuracy_target, quick=quick)
+                             target=options.accuracy_target, quick=quick, cycles=max(cycles, 1))
     check_choice("chosen integrator", chosen.integrator, INTEGRATORS)
     given = {"mesh_size_m": mesh_size, "increments_per_cycle": options.increments_per_cycle}
     return {"requested": "auto", **asdict(chosen),
@@ -198,7 +198,7 @@ def prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time, mesh_size,
     scene = replace(scene, moduli=options.moduli)      # the convention the materials use
     if mesh_size is not None:
         mesh_size = check_mesh_size(scene, mesh_size)
-    fidelity = resolve_fidelity(options, frequency_hz, cushion, mesh_size, quick)
+    fidelity = resolve_fidelity(options, frequency_hz, cushion, mesh_size, quick, cycles)
     if mesh_size is None:
         mesh_size = fidelity["mesh_size_m"] if options.integrator == "auto" else None
     if mesh_size is None:
