@@ -2,8 +2,10 @@
 
     seatfem verify [--json]        run every verification problem and print a table
     seatfem figures [--quick]      regenerate the figures in figures/
-    seatfem run [--cushion C] [--frequency HZ] [--cycles N] [--settle S] [--mesh-size M]
-                [--integrator explicit|implicit] [--quick] [--resume] --out DIR
+    seatfem run [SCENE.toml] [--cushion C] [--frequency HZ] [--cycles N] [--settle S]
+                [--mesh-size M] [--integrator auto|explicit|implicit]
+                [--increments-per-cycle N] [--element quad|tri] [--accuracy E] [--quick]
+                [--resume] --out DIR
                                    one case: settle, then N cycles of base motion
     seatfem study [--quick] [--cushions C ...] [--frequencies F ...] [--cycles N]
                   [--mesh-size M] [--integrator auto|explicit|implicit]
@@ -11,7 +13,7 @@
                                    every cushion x frequency, and the claims table
 
 Each subcommand lives in its own module (:mod:`seatfem.cli.verify`, :mod:`seatfem.cli.figures`,
-:mod:`seatfem.cli.run`) with an ``add_parser(subparsers)`` that declares its options and the
+:mod:`seatfem.cli.run`, :mod:`seatfem.cli.study`) with an ``add_parser(subparsers)`` that declares its options and the
 function that runs it. Errors in the input exit with code 2 and one line on stderr; a numerical
 failure exits with code 3 and names the time, step and element or node where it happened.
 """

@@ -1,4 +1,4 @@
-"""The paper's study: the seat model, its cushions, the settle, the sensors and one run.
+"""The paper's study: the seat model, its cushions, the settle, the sensors, one run and the sweep.
 
 The settle lives in :mod:`seatfem.study.settle` (``from seatfem.study.settle import settle``;
 the package does not re-export the function, so that the module keeps its name).
@@ -9,6 +9,8 @@ from seatfem.study.seat_model import SeatModel, build_seat_model
 from seatfem.study.sensors import SeatSensors, SensorReading
 from seatfem.study.run import RunResult, run_case
 from seatfem.study.settle import SettledState
+from seatfem.study.sweep import Case, StudyResult, run_study, study_cases
 
 __all__ = ["Cushion", "SeatModel", "build_seat_model", "SeatSensors", "SensorReading",
-           "SettledState", "RunResult", "run_case"]
+           "SettledState", "RunResult", "run_case", "Case", "StudyResult", "run_study",
+           "study_cases"]
