@@ -104,10 +104,11 @@ def draw_study(study_dir: Path, out: Path) -> list:
 
 
 def _study(out: Path, quick: bool) -> list:
-    from seatfem.study.sweep import run_study, study_cases
+    from seatfem.study.sweep import FIGURES_ACCURACY_TARGET, run_study, study_cases
 
     cases = study_cases(frequencies=QUICK_STUDY_FREQUENCIES_HZ) if quick else None
-    run_study(study_directory(quick), cases, quick=quick, workers=2)
+    run_study(study_directory(quick), cases, quick=quick, workers=2,
+              accuracy_target=FIGURES_ACCURACY_TARGET)
     return draw_study(study_directory(quick), out)
 
 
@@ -179,8 +180,12 @@ FIGURES = (
 
 def write_index(out: Path, quick: bool) -> Path:
     """Write ``out/README.md``: one line per figure, with the command and fidelity that made it."""
+    from seatfem.study.sweep import FIGURES_ACCURACY_TARGET
+
     command = "seatfem figures" + (" --quick" if quick else "")
-    fidelity = "quick (coarse mesh)" if quick else "default"
+    fidelity = ("quick (coarse mesh, 2 cycles)" if quick else
+                f"default; the study runs 50 cycles a case with --integrator auto at a "
+                f"{FIGURES_ACCURACY_TARGET:.0%} accuracy target on the pressure at B")
     lines = ["# Figures", "", f"Made by `{command}` ({fidelity} fidelity). One line per figure.", ""]
     for group in FIGURES:
         lines.extend(f"- `{name}` — {shows}." for name, shows in group.entries)

@@ -28,6 +28,8 @@ def add_parser(sub) -> None:
                        help="far-field element size, m (default: each case's own)")
     study.add_argument("--integrator", default="auto", choices=("auto", "explicit", "implicit"),
                        help="auto (default): the cheapest that meets the accuracy target")
+    study.add_argument("--accuracy", type=float, default=0.02, metavar="E",
+                       help="accuracy target of auto: relative error on the pressure at B (0.02)")
     where = study.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, default=None, metavar="N",
                        help="local worker processes (default 2)")
@@ -79,7 +81,8 @@ def run_study_command(args) -> int:
     if args.workers is not None and args.workers < 1:
         raise InputError(f"--workers = {args.workers} is not allowed: must be >= 1")
     options = dict(quick=args.quick, cycles=args.cycles, integrator=args.integrator,
-                   mesh_size=args.mesh_size, progress=not args.quiet)
+                   mesh_size=args.mesh_size, accuracy_target=args.accuracy,
+                   progress=not args.quiet)
     previous = signal.signal(signal.SIGTERM, terminated)
     try:
         if args.scheduler is not None:

@@ -45,6 +45,10 @@ from seatfem.study.study_files import (case_rows, claim_summaries, finished_summ
 STUDY_FREQUENCIES_HZ = (0.1, 1.0, 10.0, 20.0, 30.0, 50.0)
 #: Where ``seatfem figures`` and the tutorials keep the study's runs (not under version control).
 FIGURES_STUDY_DIR = Path("runs") / "study"
+#: The accuracy target (relative error on the pressure at B) of the figures' study: 10 % keeps
+#: ``seatfem figures`` within 15 min on two cores; ``seatfem study`` defaults to 2 % (about
+#: 25 min). The chosen fidelity and its expected error are in each case's summary.
+FIGURES_ACCURACY_TARGET = 0.1
 #: Cycles per case: the paper's 50, or 2 when ``quick``.
 STUDY_CYCLES, QUICK_CYCLES = 50, 2
 
@@ -87,17 +91,20 @@ class RunSettings:
     cycles: int = STUDY_CYCLES
     integrator: str = "auto"
     mesh_size: float | None = None
+    accuracy_target: float = 0.02
 
     def run_kwargs(self, case: Case) -> dict:
         """Keyword arguments of ``run_case`` for ``case`` (without ``out_dir`` and ``resume``)."""
         return {"cushion": case.cushion, "frequency_hz": case.frequency_hz,
                 "cycles": self.cycles, "mesh_size": self.mesh_size,
-                "integrator": self.integrator, "quick": self.quick, "progress": False}
+                "integrator": self.integrator, "quick": self.quick, "progress": False,
+                "accuracy_target": self.accuracy_target}
 
     def inputs(self, case: Case) -> dict:
         """The inputs dict ``run_case`` would record for ``case`` (InputError on bad input)."""
         _, inputs, _ = prepare_inputs(None, case.cushion, case.frequency_hz, self.cycles, None,
-                                      self.mesh_size, Options(integrator=self.integrator),
+                                      self.mesh_size, Options(integrator=self.integrator,
+                                                              accuracy_target=self.accuracy_target),
                                       self.quick, Sampling.for_mode(self.quick))
         return inputs
 
@@ -193,8 +200,8 @@ class _Progress:
 
 
 def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto",
-              mesh_size=None, executor: Executor | None = None, workers: int | None = None,
-              progress: bool = True) -> StudyResult:
+              mesh_size=None, accuracy_target: float = 0.02, executor: Executor | None = None,
+              workers: int | None = None, progress: bool = True) -> StudyResult:
     """Run the study's cases into ``out_dir`` (see the module docstring).
 
     Parameters
@@ -210,6 +217,8 @@ def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto
     integrator : {"auto", "explicit", "implicit"}
     mesh_size : float, optional
         Far-field element size, m (default: each case's own).
+    accuracy_target : float
+        Relative error on the pressure at B that ``integrator="auto"`` aims at (0.02).
     executor : concurrent.futures.Executor, optional
         Where the cases run (left open); default :func:`default_executor` with ``workers``
         processes (shut down at the end).
@@ -239,13 +248,14 @@ def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto
         check_range("workers", workers, 1)
     if cycles is None:
         cycles = QUICK_CYCLES if quick else STUDY_CYCLES
-    settings = RunSettings(bool(quick), cycles, integrator, mesh_size)
+    settings = RunSettings(bool(quick), cycles, integrator, mesh_size, accuracy_target)
     inputs = {case: settings.inputs(case) for case in cases}     # every case checked first
     out = open_study_dir(out_dir)
     study_inputs = {"cushions": list(dict.fromkeys(c.cushion.value for c in cases)),
                     "frequencies_hz": list(dict.fromkeys(c.frequency_hz for c in cases)),
                     "quick": settings.quick, "cycles": settings.cycles,
-                    "integrator": settings.integrator, "mesh_size_m": settings.mesh_size}
+                    "integrator": settings.integrator, "mesh_size_m": settings.mesh_size,
+                    "accuracy_target": settings.accuracy_target}
     sweep = _Sweep(out, cases, study_inputs, _Progress(len(cases), progress))
     for case in cases:
         summary = finished_summary(out / case.name, inputs[case])
