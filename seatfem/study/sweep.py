@@ -38,6 +38,7 @@ from seatfem.study.local_workers import (DEFAULT_WORKERS, default_executor, inte
                                          single_threaded_workers)
 from seatfem.study.run import run_case
 from seatfem.study.run_inputs import Options, Sampling, prepare_inputs
+from seatfem.study.study_progress import StudyProgress
 from seatfem.study.study_files import (case_rows, claim_summaries, finished_summary,
                                        open_study_dir, read_summary, write_study_files)
 
@@ -164,41 +165,6 @@ def run_one_case(case: Case, settings: RunSettings, case_dir: str | Path,
                        clock.perf_counter() - started, result.resumed)
 
 
-def _duration(seconds: float) -> str:
-    minutes, s = divmod(int(round(seconds)), 60)
-    return f"{minutes} min {s} s" if minutes else f"{seconds:.1f} s"
-
-
-class _Progress:
-    """One stderr line per case that ends: the count done, what happened and the ETA (from the
-    wall time per case run so far in this study)."""
-
-    def __init__(self, total: int, show: bool):
-        self.total, self.show, self.done, self.ran = total, show, 0, 0
-        self.started = clock.perf_counter()
-
-    def report(self, outcome: CaseOutcome) -> None:
-        self.done += 1
-        self.ran += outcome.status != "skipped"
-        if not self.show:
-            return
-        name, wall = outcome.case.name, _duration(outcome.wall_s)
-        if outcome.status == "skipped":
-            what = f"skipped {name} (finished before with the same inputs)"
-        elif outcome.status == "failed":
-            what = f"FAILED {name} after {wall}: {outcome.error}"
-        else:
-            amplitude = (outcome.summary or {}).get("pressure_B", {}).get("amplitude_Pa")
-            b = f"B amplitude {amplitude:.4g} Pa" if amplitude is not None else "no vibration"
-            what = f"{'resumed' if outcome.resumed else 'finished'} {name} in {wall}: {b}"
-        left = self.total - self.done
-        eta = ""
-        if left and self.ran:
-            eta = f"; ETA {_duration((clock.perf_counter() - self.started) / self.ran * left)}"
-        print(f"seatfem study: [{self.done}/{self.total}] {what}{eta}", file=sys.stderr,
-              flush=True)
-
-
 def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto",
               mesh_size=None, accuracy_target: float = 0.02, executor: Executor | None = None,
               workers: int | None = None, progress: bool = True) -> StudyResult:
@@ -256,7 +222,7 @@ def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto
                     "quick": settings.quick, "cycles": settings.cycles,
                     "integrator": settings.integrator, "mesh_size_m": settings.mesh_size,
                     "accuracy_target": settings.accuracy_target}
-    sweep = _Sweep(out, cases, study_inputs, _Progress(len(cases), progress))
+    sweep = _Sweep(out, cases, study_inputs, StudyProgress(len(cases), progress))
     for case in cases:
         summary = finished_summary(out / case.name, inputs[case])
         if summary is not None:
@@ -279,7 +245,7 @@ def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto
 class _Sweep:
     """The outcomes of a study as they come in, and its files."""
 
-    def __init__(self, out: Path, cases: list[Case], inputs: dict, progress: _Progress):
+    def __init__(self, out: Path, cases: list[Case], inputs: dict, progress: StudyProgress):
         self.out, self.cases, self.inputs, self.progress = out, cases, inputs, progress
         self.outcomes: dict[Case, CaseOutcome] = {}
 
