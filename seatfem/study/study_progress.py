@@ -4,6 +4,10 @@ from __future__ import annotations
 
 import sys
 import time as clock
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:                     # the sweep imports this module; no import back at run time
+    from seatfem.study.sweep import CaseOutcome
 
 
 def duration_text(seconds: float) -> str:

@@ -24,7 +24,6 @@ done and the ETA. The claims table compares the summaries with the paper
 
 from __future__ import annotations
 
-import sys
 import time as clock
 from concurrent.futures import FIRST_COMPLETED, Executor, wait
 from dataclasses import dataclass, field
