@@ -277,8 +277,8 @@ def chooser(monkeypatch):
     """``seatfem.study.fidelity`` replaced by a fixed chooser that records its calls."""
     calls = []
 
-    def choose_fidelity(frequency_hz, *, cushion="saf6060", target=0.02, quick=False):
-        calls.append((frequency_hz, cushion, target, quick))
+    def choose_fidelity(frequency_hz, *, cushion="saf6060", target=0.02, quick=False, cycles=50):
+        calls.append((frequency_hz, cushion, target, quick, cycles))
         return Fidelity("implicit", 0.03, 10, "a test choice", 0.01, 3.0)
 
     monkeypatch.setitem(sys.modules, "seatfem.study.fidelity",
@@ -290,7 +290,7 @@ def test_auto_takes_the_choosers_integrator_mesh_and_increments(chooser):
     sampling = Sampling.for_mode(True)
     _, inputs, fidelity = prepare_inputs(None, "elastic15000", 0.1, 2, None, None,
                                          Options("auto", accuracy_target=0.05), True, sampling)
-    assert chooser == [(0.1, "elastic15000", 0.05, True)]
+    assert chooser == [(0.1, "elastic15000", 0.05, True, 2)]     # priced for the run's 2 cycles
     assert fidelity == {"requested": "auto", "integrator": "implicit", "mesh_size_m": 0.03,
                         "increments_per_cycle": 10, "reason": "a test choice",
                         "expected_error": 0.01, "expected_wall_s": 3.0, "overridden": []}
