@@ -73,9 +73,11 @@ def study_directory(quick: bool) -> Path:
     return Path(f"{FIGURES_STUDY_DIR}_quick") if quick else Path(FIGURES_STUDY_DIR)
 
 
-def draw_study(study_dir: Path, out: Path) -> list:
+def draw_study(study_dir: Path, out: Path, frequencies=None) -> list:
     """Every study and run figure from the study directory ``study_dir``, and ``claims.md``
-    copied next to them; returns the written paths (in :data:`STUDY_ENTRIES` order)."""
+    copied next to them; returns the written paths (in :data:`STUDY_ENTRIES` order).
+    ``frequencies`` (Hz) are the panels and points of Figs. 6 and 7 (default: the study's six
+    and any other it ran)."""
     import shutil
 
     from seatfem.study.cushions import Cushion
@@ -88,8 +90,9 @@ def draw_study(study_dir: Path, out: Path) -> list:
     study = load_study(study_dir)
     paths = [max_pressure_bars(study, out / "study_max_pressure_20hz.png").path,
              mises_fields(study, out / "study_mises_20hz.png").path,
-             max_pressure_vs_frequency(study, out / "study_pressure_vs_frequency.png").path,
-             pressure_b_time(study, out / "study_pressure_B_time.png").path]
+             max_pressure_vs_frequency(study, out / "study_pressure_vs_frequency.png",
+                                       frequencies).path,
+             pressure_b_time(study, out / "study_pressure_B_time.png", frequencies).path]
     saf = study.get(Cushion.SAF6060, 20.0)
     if saf is not None:
         paths.append(run_energies(saf.directory, out / "run_energies_saf6060_20hz.png").path)
@@ -104,12 +107,13 @@ def draw_study(study_dir: Path, out: Path) -> list:
 
 
 def _study(out: Path, quick: bool) -> list:
-    from seatfem.study.sweep import FIGURES_ACCURACY_TARGET, run_study, study_cases
+    from seatfem.study.sweep import (FIGURES_ACCURACY_TARGET, FIGURES_STUDY_FREQUENCIES_HZ,
+                                     run_study, study_cases)
 
-    cases = study_cases(frequencies=QUICK_STUDY_FREQUENCIES_HZ) if quick else None
-    run_study(study_directory(quick), cases, quick=quick, workers=2,
-              accuracy_target=FIGURES_ACCURACY_TARGET)
-    return draw_study(study_directory(quick), out)
+    frequencies = QUICK_STUDY_FREQUENCIES_HZ if quick else FIGURES_STUDY_FREQUENCIES_HZ
+    run_study(study_directory(quick), study_cases(frequencies=frequencies), quick=quick,
+              workers=2, accuracy_target=FIGURES_ACCURACY_TARGET)
+    return draw_study(study_directory(quick), out, frequencies)
 
 
 STUDY_ENTRIES = (
@@ -180,13 +184,19 @@ FIGURES = (
 
 def write_index(out: Path, quick: bool) -> Path:
     """Write ``out/README.md``: one line per figure, with the command and fidelity that made it."""
-    from seatfem.study.sweep import FIGURES_ACCURACY_TARGET
+    from seatfem.study.sweep import FIGURES_ACCURACY_TARGET, FIGURES_STUDY_FREQUENCIES_HZ
 
     command = "seatfem figures" + (" --quick" if quick else "")
-    fidelity = ("quick (coarse mesh, 2 cycles)" if quick else
-                f"default; the study runs 50 cycles a case with --integrator auto at a "
-                f"{FIGURES_ACCURACY_TARGET:.0%} accuracy target on the pressure at B")
-    lines = ["# Figures", "", f"Made by `{command}` ({fidelity} fidelity). One line per figure.", ""]
+    if quick:
+        hz = " and ".join(f"{f:g}" for f in QUICK_STUDY_FREQUENCIES_HZ)
+        fidelity = f"quick fidelity (coarse mesh; the study: three cushions at {hz} Hz, 2 cycles)"
+    else:
+        hz = ", ".join(f"{f:g}" for f in FIGURES_STUDY_FREQUENCIES_HZ)
+        fidelity = (f"default fidelity (default mesh; the study: three cushions at {hz} Hz, 50 "
+                    f"cycles a case, `--integrator auto` at a {FIGURES_ACCURACY_TARGET:.0%} "
+                    "accuracy target on the pressure at B; each case's fidelity is in its "
+                    "summary and in the figure captions)")
+    lines = ["# Figures", "", f"Made by `{command}` at {fidelity}. One line per figure.", ""]
     for group in FIGURES:
         lines.extend(f"- `{name}` — {shows}." for name, shows in group.entries)
     path = out / "README.md"

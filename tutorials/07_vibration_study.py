@@ -33,8 +33,8 @@ from seatfem.study import Cushion, build_seat_model
 from seatfem.study.claims import check_claims
 from seatfem.study.sensors import SeatSensors
 from seatfem.study.settle import settle
-from seatfem.study.sweep import (FIGURES_ACCURACY_TARGET, FIGURES_STUDY_DIR, Case, run_study,
-                                 study_cases)
+from seatfem.study.sweep import (FIGURES_ACCURACY_TARGET, FIGURES_STUDY_DIR,
+                                 FIGURES_STUDY_FREQUENCIES_HZ, Case, run_study, study_cases)
 
 QUICK = os.environ.get("SEATFEM_QUICK") == "1"
 ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "pyproject.toml").exists())
@@ -74,7 +74,8 @@ with warnings.catch_warnings():
         outcomes = fast.outcomes + slow.outcomes
     else:
         study_dir = ROOT / FIGURES_STUDY_DIR
-        outcomes = run_study(study_dir, accuracy_target=FIGURES_ACCURACY_TARGET).outcomes
+        outcomes = run_study(study_dir, study_cases(frequencies=FIGURES_STUDY_FREQUENCIES_HZ),
+                             accuracy_target=FIGURES_ACCURACY_TARGET).outcomes
 
 for o in outcomes:
     fidelity = (o.summary or {}).get("fidelity", {})

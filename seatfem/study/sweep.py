@@ -45,9 +45,12 @@ from seatfem.study.study_files import (case_rows, claim_summaries, finished_summ
 STUDY_FREQUENCIES_HZ = (0.1, 1.0, 10.0, 20.0, 30.0, 50.0)
 #: Where ``seatfem figures`` and the tutorials keep the study's runs (not under version control).
 FIGURES_STUDY_DIR = Path("runs") / "study"
-#: The accuracy target (relative error on the pressure at B) of the figures' study: 10 % keeps
-#: ``seatfem figures`` within 15 min on two cores; ``seatfem study`` defaults to 2 % (about
-#: 25 min). The chosen fidelity and its expected error are in each case's summary.
+#: The figures' study: the paper's five frequencies (its Table 4; 30 Hz, named only in its
+#: abstract, is in ``seatfem study``'s default) at an accuracy target of 10 % on the pressure at
+#: B, which keeps ``seatfem figures`` within 15 min on two cores (``seatfem study`` defaults to
+#: all six frequencies at 2 %, about half an hour). Each case's summary says the fidelity chosen
+#: and its expected error.
+FIGURES_STUDY_FREQUENCIES_HZ = (0.1, 1.0, 10.0, 20.0, 50.0)
 FIGURES_ACCURACY_TARGET = 0.1
 #: Cycles per case: the paper's 50, or 2 when ``quick``.
 STUDY_CYCLES, QUICK_CYCLES = 50, 2
