@@ -217,3 +217,22 @@ def test_local_workers_start_with_one_blas_thread(monkeypatch):
             future = pool.submit(_thread_variables)
         assert set(future.result().values()) == {"1"}
     assert all(name not in os.environ for name in local_workers.THREAD_VARIABLES)
+
+
+def test_a_dead_worker_fails_its_case_with_the_main_guard_hint(tmp_path, monkeypatch):
+    from concurrent.futures.process import BrokenProcessPool
+
+    real = sweep.run_one_case
+
+    def dies_on_saf(case, *args):
+        if case.cushion is Cushion.SAF6060:
+            raise BrokenProcessPool("A process in the process pool was terminated abruptly")
+        return real(case, *args)
+
+    monkeypatch.setattr(sweep, "run_one_case", dies_on_saf)
+    monkeypatch.setattr(sweep, "run_case", fake_run_case())
+    with ThreadPoolExecutor(2) as pool:
+        result = run_study(tmp_path, CASES, executor=pool, **QUICK)
+    assert [o.status for o in result.outcomes] == ["failed", "finished"]
+    assert "terminated abruptly" in result.outcomes[0].error
+    assert 'if __name__ == "__main__":' in result.outcomes[0].error

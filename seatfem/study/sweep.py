@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import time as clock
 from concurrent.futures import FIRST_COMPLETED, Executor, wait
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -52,6 +53,9 @@ FIGURES_STUDY_DIR = Path("runs") / "study"
 #: and its expected error.
 FIGURES_STUDY_FREQUENCIES_HZ = (0.1, 1.0, 10.0, 20.0, 50.0)
 FIGURES_ACCURACY_TARGET = 0.1
+#: Added to a case's error when its worker process died: the usual cause in a script.
+BROKEN_POOL_HINT = (" (the worker processes are spawned and import the calling script: a script "
+                    "that runs a study must guard it with `if __name__ == \"__main__\":`)")
 #: Cycles per case: the paper's 50, or 2 when ``quick``.
 STUDY_CYCLES, QUICK_CYCLES = 50, 2
 
@@ -278,6 +282,9 @@ class _Sweep:
                     case = futures.pop(future)
                     try:
                         outcome = future.result()
+                    except BrokenProcessPool as exc:   # a worker died before it could answer
+                        outcome = CaseOutcome(case, "failed", None, one_line(exc) + BROKEN_POOL_HINT,
+                                              0.0)
                     except Exception as exc:      # noqa: BLE001 — the executor lost the case
                         outcome = CaseOutcome(case, "failed", None, one_line(exc), 0.0)
                     self.end(outcome)
