@@ -49,12 +49,19 @@ def mesh_statistics(seat) -> dict:
             "dofs": int(seat.model.n_dof), "parts": parts}
 
 
+#: The energy-balance error a run should stay under, as a fraction of its peak energy.
+ENERGY_ERROR_LIMIT = 0.01
+
+
 def energy_check(rows: list[dict]) -> dict[str, float]:
-    """Largest ``|energy_error_J|`` over the rows, the largest energy scale and their ratio."""
+    """Largest ``|energy_error_J|`` over the rows, the largest energy scale, their ratio, and
+    whether the ratio is within :data:`ENERGY_ERROR_LIMIT` (HHT's numerical damping and coarse
+    increments through impacts show up here as error)."""
     error = max(abs(r["energy_error_J"]) for r in rows)
     scale = max(r["energy_scale_J"] for r in rows)
-    return {"max_abs_error_J": error, "peak_energy_J": scale,
-            "error_fraction": error / scale if scale > 0.0 else 0.0}
+    fraction = error / scale if scale > 0.0 else 0.0
+    return {"max_abs_error_J": error, "peak_energy_J": scale, "error_fraction": fraction,
+            "limit_fraction": ENERGY_ERROR_LIMIT, "within_limit": fraction <= ENERGY_ERROR_LIMIT}
 
 
 def run_summary(seat, checkpoint, rows: list[dict], inputs: dict, wall_s: float) -> dict:
