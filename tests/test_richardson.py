@@ -77,10 +77,20 @@ def test_constant_values_are_exact():
     assert r.behaviour == "constant" and r.uncertainty == 0.0
 
 
-@pytest.mark.parametrize("sizes, values", [((0.01, 0.02), (1.0, 1.0)),
-                                           ((0.01, 0.01, 0.02), (1.0, 1.1, 1.2)),
-                                           ((0.0, 0.01, 0.02), (1.0, 1.1, 1.2)),
-                                           ((0.01, 0.02, 0.04), (1.0, float("nan"), 1.2))])
-def test_bad_input_names_the_parameter(sizes, values):
-    with pytest.raises(InputError, match="^sizes = "):
+@pytest.mark.parametrize("sizes, values, name", [
+    ((0.01, 0.02), (1.0, 1.0), "sizes"),
+    ((0.01, 0.01, 0.02), (1.0, 1.1, 1.2), "sizes"),
+    ((0.0, 0.01, 0.02), (1.0, 1.1, 1.2), "sizes"),
+    ((0.01, 0.02, 0.04), (1.0, float("nan"), 1.2), "values"),
+    ((0.01, 0.02, 0.04), (1.0, 1.1), "values")])
+def test_bad_input_names_the_parameter(sizes, values, name):
+    with pytest.raises(InputError, match=f"^{name} = "):
         richardson(sizes, values)
+
+
+@pytest.mark.parametrize("values, behaviour", [((1.0, 1.0, 1.1), "a pair equal"),
+                                               ((1.0, 1.1, 1.1), "a pair equal"),
+                                               ((1.0, 1.1, 1.0), "oscillatory")])
+def test_no_order_says_why(values, behaviour):
+    r = richardson((0.01, 0.02, 0.04), values)
+    assert r.behaviour == behaviour and r.extrapolated == values[0]

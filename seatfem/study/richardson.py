@@ -58,13 +58,14 @@ class Richardson:
     sizes, values : tuple of 3 floats
         Fine to coarse.
     order : float
-        Observed order ``p`` (NaN when oscillatory or not converging).
+        Observed order ``p`` (NaN when oscillatory, a pair is equal or no order is found).
     extrapolated : float
         ``φ0`` (the finest value when there is no extrapolation).
     uncertainty : float
         Relative uncertainty of ``extrapolated``: the GCI of the fine value, or
         ``F_s |ε21/φ1|`` when there is no extrapolation.
-    behaviour : {"monotone", "oscillatory", "not converging", "not asymptotic", "constant"}
+    behaviour : {"monotone", "oscillatory", "a pair equal", "order beyond the search range",
+                 "not converging", "not asymptotic", "constant"}
         ``"monotone"`` only when extrapolated.
     spread : float
         ``max |φ_i − φ1| / |φ1|``.
@@ -127,14 +128,16 @@ def richardson(sizes, values, safety: float = SAFETY_FACTOR,
     -------
     Richardson
     """
-    if len(sizes) != 3 or len(values) != 3:
-        raise InputError(f"sizes = {list(sizes)!r} is not allowed: must be three sizes with "
-                         "three values")
+    if len(sizes) != 3:
+        raise InputError(f"sizes = {list(sizes)!r} is not allowed: must be three sizes")
+    if len(values) != 3 or not all(math.isfinite(float(v)) for v in values):
+        raise InputError(f"values = {list(values)!r} is not allowed: must be three finite "
+                         "values, one per size")
     pairs = sorted(zip((float(h) for h in sizes), (float(v) for v in values)))
     (h1, h2, h3), (f1, f2, f3) = zip(*pairs)
-    if not (0.0 < h1 < h2 < h3) or not all(map(math.isfinite, (f1, f2, f3))):
+    if not 0.0 < h1 < h2 < h3:
         raise InputError(f"sizes = {list(sizes)!r} is not allowed: must be three distinct "
-                         "sizes > 0 with finite values")
+                         "sizes > 0")
     if f1 == 0.0:
         raise InputError("values = ... is not allowed: the finest value must be non-zero")
     sizes, values = (h1, h2, h3), (f1, f2, f3)
@@ -144,8 +147,15 @@ def richardson(sizes, values, safety: float = SAFETY_FACTOR,
     e21 = f2 - f1
     p = observed_order(sizes, values)
     if math.isnan(p) or not orders[0] <= p <= orders[1]:
-        behaviour = ("oscillatory" if math.isnan(p) else "not converging" if p <= 0.0
-                     else "not asymptotic")
+        e32 = f3 - f2
+        if not math.isnan(p):
+            behaviour = "not converging" if p <= 0.0 else "not asymptotic"
+        elif e21 == 0.0 or e32 == 0.0:
+            behaviour = "a pair equal"            # no order from ε32/ε21
+        elif e32 / e21 < 0.0:
+            behaviour = "oscillatory"
+        else:
+            behaviour = "order beyond the search range"
         return Richardson(sizes, values, p, f1, safety * abs(e21 / f1), behaviour, spread)
     extrapolated = f1 - e21 * h1 ** p / (h2 ** p - h1 ** p)
     gci = safety * abs(e21 / f1) / ((h2 / h1) ** p - 1.0)
