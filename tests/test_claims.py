@@ -97,6 +97,12 @@ def test_claim5_holds_fails_and_is_not_run():
     assert claims.high_amplitude_at_50hz({}).holds is None
 
 
+def test_a_nan_amplitude_counts_as_not_run():
+    nan = study(50, saf6060=dict(amplitude=float("nan")), elastic15000={}, elastic20000={})
+    check = claims.high_amplitude_at_50hz(nan)
+    assert check.holds is None and check.ours == "not run: saf6060_50hz"
+
+
 def test_a_case_without_vibration_counts_as_not_run():
     settled_only = study(20, saf6060={}, elastic15000={}, elastic20000={})
     settled_only["saf6060", 20.0]["peaks"] = {"settle": {}}

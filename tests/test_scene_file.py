@@ -99,3 +99,15 @@ def test_bad_file_names_file_table_and_key(tmp_path, text, words):
 def test_missing_file(tmp_path):
     with pytest.raises(InputError, match=r"scene file '.*nowhere.toml' is not there"):
         load_scene_file(tmp_path / "nowhere.toml")
+
+
+def test_written_cycles_default_is_what_a_read_fills_in():
+    from seatfem.scene import PaperScene
+    from seatfem.study.run_inputs import Sampling
+    from seatfem.study.scene_file import scene_file_text
+
+    def cycles_line(run):
+        return [line for line in scene_file_text(PaperScene(), run, Sampling()).splitlines()
+                if line.startswith("cycles")]
+    assert cycles_line({}) == ["cycles = 50  # 0: settle only"]          # the scene's n_cycles
+    assert cycles_line({"quick": True}) == ["cycles = 2  # 0: settle only"]

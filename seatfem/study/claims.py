@@ -26,6 +26,7 @@ Nothing here may be tuned to make a claim hold.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Callable
 
@@ -80,8 +81,9 @@ def _vibration_peak(summary: dict, sensor: str) -> float | None:
 
 
 def _pressure_b(summary: dict, key: str) -> float | None:
-    """``summary["pressure_B"][key]`` (None when absent or not a number)."""
-    return summary.get("pressure_B", {}).get(key)
+    """``summary["pressure_B"][key]`` (None when absent or not a finite number)."""
+    value = summary.get("pressure_B", {}).get(key)
+    return value if isinstance(value, (int, float)) and math.isfinite(value) else None
 
 
 def _collect(summaries: Summaries, cushions, frequencies, read) -> tuple[dict, list[str]]:

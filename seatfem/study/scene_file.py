@@ -220,7 +220,8 @@ def scene_file_text(scene: PaperScene, run: dict, sampling: Sampling, header: st
     if unknown:
         raise InputError(f"run key {sorted(unknown)[0]!r} is not allowed in a scene file: "
                          f"allowed keys are {', '.join(RUN_DEFAULTS)}")
-    run = RUN_DEFAULTS | {"moduli": scene.moduli} | run
+    cycles = QUICK_CYCLES if run.get("quick", RUN_DEFAULTS["quick"]) else scene.n_cycles
+    run = RUN_DEFAULTS | {"moduli": scene.moduli, "cycles": cycles} | run   # as a read fills them
     if run["moduli"] != scene.moduli:
         raise InputError(f"moduli = {run['moduli']!r} is not allowed: the scene says "
                          f"moduli = {scene.moduli!r} (one convention per run)")

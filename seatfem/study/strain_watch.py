@@ -5,7 +5,7 @@ A hyperelastic law fitted to test data is only meaningful where Drucker's condit
 :func:`~seatfem.materials.stability.check_strain_range` on the current deformation gradients of
 each body at the settled state and at the end of every vibration cycle — one call on
 ``F (n_el, n_qp, 3, 3)`` per body, a few ms. The first failure of a material in a step
-(``"settle"`` or ``"vibration"``) raises a :class:`~seatfem.materials.stability.DruckerWarning`
+(``"settle"`` or ``"vibration"``) warns with a :class:`~seatfem.materials.stability.DruckerWarning`
 naming the material, the body, the time and the mesh cells, and is recorded for the summary;
 later failures of the same material in the same step are counted, not repeated.
 """
