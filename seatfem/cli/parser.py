@@ -1,4 +1,5 @@
-"""The argument parser of the command line: one line and exit code 2 on a usage error."""
+"""The command line's shared parts: the argument parser (one line and exit code 2 on a usage
+error) and the SIGTERM handler."""
 
 from __future__ import annotations
 
@@ -13,3 +14,9 @@ class Parser(argparse.ArgumentParser):
     def error(self, message: str):
         print(f"seatfem: error: {message}", file=sys.stderr)
         raise SystemExit(2)
+
+
+def terminated(signum, frame):
+    """SIGTERM handler: stop like Ctrl-C, so a run or a study writes what it has done on the
+    way out (a kill then resumes like an interrupt)."""
+    raise KeyboardInterrupt

@@ -12,6 +12,8 @@ import signal
 import sys
 import warnings
 
+from seatfem.cli.parser import terminated
+
 #: Options that set a key of the scene file: (dest, table, key).
 FILE_KEYS = (("cushion", "materials", "cushion"), ("frequency", "run", "frequency_hz"),
              ("cycles", "run", "cycles"), ("settle", "run", "settle_time_s"),
@@ -68,11 +70,6 @@ def resolve(args):
     if args.scene and given:
         where += " with the command-line options"
     return scene_file_from(tables, where)
-
-
-def terminated(signum, frame):
-    """SIGTERM handler: stop like Ctrl-C, so the run writes its outputs on the way out."""
-    raise KeyboardInterrupt
 
 
 def one_line_warning(message, category, filename, lineno, file=None, line=None):

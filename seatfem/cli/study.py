@@ -10,6 +10,7 @@ import signal
 import sys
 from contextlib import contextmanager
 
+from seatfem.cli.parser import terminated
 from seatfem.errors import InputError
 
 
@@ -64,11 +65,6 @@ def dask_executor(address: str, timeout_s: float = 10.0):
         yield client.get_executor()
     finally:
         client.close()
-
-
-def terminated(signum, frame):
-    """SIGTERM handler: stop like Ctrl-C, so the running cases keep what they have done."""
-    raise KeyboardInterrupt
 
 
 def run_study_command(args) -> int:
