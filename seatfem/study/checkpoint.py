@@ -23,7 +23,7 @@ from seatfem.study.outputs import atomic_write_bytes
 
 CHECKPOINT_NAME = "checkpoint.pkl"
 #: Bumped when the layout of :class:`Checkpoint` changes; older files are refused.
-FORMAT_VERSION = 1
+FORMAT_VERSION = 2
 
 
 @dataclass

@@ -70,7 +70,7 @@ class Vibration:
         self.frames = FrameWriter(out, checkpoint.frames)
         self.chunks_done = checkpoint.chunks_done
         self.step_sizes = dict(checkpoint.step_sizes)
-        self.watch = StrainRangeWatch(seat, getattr(checkpoint, "warnings", ()))
+        self.watch = StrainRangeWatch(seat, checkpoint.warnings)
         self.last_checkpoint = clock.perf_counter()
         period = 1.0 / inputs["frequency_hz"]
         self.chunk = period / sampling.chunks_per_cycle
