@@ -38,6 +38,7 @@ import numpy as np
 
 from seatfem.study.fidelity import choose_fidelity, mesh_cost
 from seatfem.study.richardson import richardson
+from seatfem.study.run_inputs import STUDY_CYCLES
 from speed_accuracy_reference import (RESULTS, identity, load_runs, reference_points,
                                       run_missing, sweep_points)
 
@@ -50,7 +51,6 @@ SETTLE_FIGURES = ("settled_pressure_B_Pa", "settled_mises_IT_Pa")
 FRONT_FIGURE = {"settle": "settled_pressure_B_Pa", "vibration": "steady_amplitude_B_Pa"}
 STUDY_FREQUENCIES = (0.1, 1.0, 10.0, 20.0, 50.0)
 STUDY_CUSHIONS = 3
-STUDY_CYCLES = 50
 CORES = 2
 
 

@@ -45,6 +45,7 @@ from dataclasses import dataclass
 
 from seatfem.errors import InputError, check_range
 from seatfem.study.cushions import Cushion
+from seatfem.study.run_inputs import STUDY_CYCLES     # the cycles a choice is priced for
 
 
 @dataclass(frozen=True)
@@ -175,8 +176,6 @@ MEASURED = {
     )),
 }
 
-#: The cycles the choice is priced for (the study's).
-STUDY_CYCLES = 50
 
 
 def mesh_cost(size_m: float) -> MeshCost:

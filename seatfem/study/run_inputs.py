@@ -40,6 +40,8 @@ ELEMENTS = ("quad", "tri")
 MODULI = ("long-term", "instantaneous")
 #: Far-field element size of ``quick`` runs, m.
 QUICK_MESH_SIZE = 0.03
+#: Cycles of the study (the scene's ``n_cycles``, 50) and of a quick run when none are given.
+STUDY_CYCLES, QUICK_CYCLES = PaperScene.n_cycles, 2
 
 
 @dataclass(frozen=True)

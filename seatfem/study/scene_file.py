@@ -61,7 +61,8 @@ from seatfem.errors import InputError, check_range
 from seatfem.scene import PaperScene
 from seatfem.scene.validation import check_mesh_size
 from seatfem.study.cushions import Cushion
-from seatfem.study.run_inputs import QUICK_MESH_SIZE, Options, Sampling, check_integer
+from seatfem.study.run_inputs import (QUICK_CYCLES, QUICK_MESH_SIZE, Options, Sampling,
+                                     check_integer)
 from seatfem.study.scene_layout import (MOVED, SCENE_GROUPS, TABLE_KEYS, TABLES, toml_value,
                                         typed_value)
 
@@ -73,8 +74,6 @@ else:                                           # pragma: no cover - Python 3.10
 #: The paper's scene with every key at its default (package data).
 PAPER_SCENE_FILE = Path(__file__).parent / "scenes" / "paper.toml"
 OPTION_KEYS = {f.name for f in fields(Options)}
-#: Cycles when [run] leaves them out: the scene's ``n_cycles``, or this many when ``quick``.
-QUICK_CYCLES = 2
 
 
 @dataclass(frozen=True)

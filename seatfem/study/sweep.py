@@ -37,7 +37,8 @@ from seatfem.study.cushions import Cushion
 from seatfem.study.local_workers import (DEFAULT_WORKERS, default_executor, interrupt_workers,
                                          single_threaded_workers)
 from seatfem.study.run import run_case
-from seatfem.study.run_inputs import Options, Sampling, prepare_inputs
+from seatfem.study.run_inputs import (QUICK_CYCLES, STUDY_CYCLES, Options, Sampling,
+                                     prepare_inputs)
 from seatfem.study.study_progress import StudyProgress
 from seatfem.study.study_files import (case_rows, claim_summaries, finished_summary,
                                        open_study_dir, read_summary, write_study_files)
@@ -56,8 +57,6 @@ FIGURES_ACCURACY_TARGET = 0.1
 #: Added to a case's error when its worker process died: the usual cause in a script.
 BROKEN_POOL_HINT = (" (the worker processes are spawned and import the calling script: a script "
                     "that runs a study must guard it with `if __name__ == \"__main__\":`)")
-#: Cycles per case: the paper's 50, or 2 when ``quick``.
-STUDY_CYCLES, QUICK_CYCLES = 50, 2
 
 
 @dataclass(frozen=True)
