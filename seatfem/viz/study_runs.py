@@ -15,7 +15,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from seatfem.errors import InputError
+from seatfem.study.claims import case_name
 from seatfem.study.cushions import Cushion
+from seatfem.study.study_files import read_summary
 
 
 @dataclass(frozen=True)
@@ -62,7 +64,7 @@ class StudyRuns:
                 listed = [c for c in self.cases
                           if c.cushion is cushion and math.isclose(c.frequency_hz, f)]
                 why = listed[0].status if listed else "not in the study"
-                out.append(f"{cushion.value}_{f:g}hz ({why})")
+                out.append(f"{case_name(cushion.value, f)} ({why})")
         return out
 
 
@@ -75,9 +77,7 @@ def load_study(study_dir: str | Path) -> StudyRuns:
     cases = []
     for entry in json.loads(index.read_text())["cases"]:
         case_dir = directory / entry.get("dir", entry["name"])
-        path = case_dir / "summary.json"
-        summary = (json.loads(path.read_text())
-                   if entry["status"] != "failed" and path.is_file() else None)
+        summary = read_summary(case_dir) if entry["status"] != "failed" else None
         cases.append(StudyCase(entry["name"], Cushion.parse(entry["cushion"]),
                                float(entry["frequency_hz"]), entry["status"], case_dir, summary,
                                entry.get("error")))
