@@ -12,18 +12,22 @@ import sys
 import numpy as np
 import pytest
 
-RENDER_SCRIPT = r"""
-import json, sys, time, warnings
-from pathlib import Path
-import numpy as np
-from PIL import Image
+#: The start of each subprocess script: stop with "unavailable" where the machine cannot render.
+RENDER_GUARD = r"""
 from seatfem.viz.offscreen import RenderUnavailable, require_rendering
 try:
     require_rendering()
 except RenderUnavailable as error:
     print(json.dumps({"unavailable": str(error)}))
     sys.exit(0)
-from seatfem.study import build_seat_model
+"""
+
+RENDER_SCRIPT = r"""
+import json, sys, time, warnings
+from pathlib import Path
+import numpy as np
+from PIL import Image
+""" + RENDER_GUARD + r"""from seatfem.study import build_seat_model
 from seatfem.study.settle import settle
 from seatfem.viz.cycle import record_cycle
 from seatfem.viz.fields import render_field
@@ -218,13 +222,7 @@ def test_mp4_has_every_frame(renders):
 
 FIGURES_SCRIPT = r"""
 import json, sys
-from seatfem.viz.offscreen import RenderUnavailable, require_rendering
-try:
-    require_rendering()
-except RenderUnavailable as error:
-    print(json.dumps({"unavailable": str(error)}))
-    sys.exit(0)
-from seatfem.viz.settled_figures import settled_field_figures
+""" + RENDER_GUARD + r"""from seatfem.viz.settled_figures import settled_field_figures
 print(json.dumps({"paths": [str(p) for p in settled_field_figures(sys.argv[1], quick=True)]}))
 """
 
