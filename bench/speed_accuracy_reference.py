@@ -8,15 +8,17 @@ a point already in the file is not run again, so an interrupted sweep goes on wh
 
 The point sets:
 
-``reference`` — SAF 6060: the settle alone at mesh sizes 0.03/0.02/0.012/0.008 m, explicit runs
-at 20 and 50 Hz on 0.03/0.02/0.012/0.008 m, HHT at 1 Hz with 80 increments a cycle on
-0.03/0.02/0.012 m (Richardson extrapolation in ``bench/speed_accuracy.py``; 8 mm at 1 Hz did
+``reference`` — per cushion: the settle alone at mesh sizes 0.03/0.02/0.012/0.008 m, explicit
+runs at 10, 20 and 50 Hz on the same four meshes, HHT at 1 Hz with 80 increments a cycle on
+0.03/0.02/0.012 m (Richardson extrapolation in ``bench/speed_accuracy.py``; 8 mm at 1 Hz does
 not fit the compute budget), and the step sequence 20/40/80 increments a cycle at 1 Hz on
-0.012 m.
-``sweep`` — the cheaper points that make the error-versus-cost front: HHT with 10…40
-increments a cycle at each frequency (at 20 Hz on 12 mm only 10 and 20: HHT/20 there already
-costs twice the explicit run). ``variants`` — Tri3 and penalty scales 3 and 30 at
-20 Hz (run_case options of a later code), with a Quad4R control point on that code.
+0.012 m. ``sweep`` — the cheaper points that make the error-versus-cost front: HHT with 20 and
+40 increments a cycle on 0.02/0.012 m and 20 on 0.03 m at 10 and 20 Hz, HHT with 20 and 40 on
+0.03/0.02 m and 10 on 0.012 m at 1 Hz. (HHT at 50 Hz was measured on an earlier code: 6–19 %
+off on meshes that explicit runs resolve within 1 %, at a higher cost.) ``variants`` — Tri3 and
+penalty scales 3 and 30 at 20 Hz (SAF 6060), with a Quad4R control point on that code.
+``--cushion all`` lists every cushion's references first, then every cushion's sweep, so that
+a second process with ``--reverse`` works from the other end of the same list.
 Explicit runs at 1 Hz are not run: the explicit step does not depend on the drive, so their
 cost is that of a 20 Hz cycle times 20 (:mod:`seatfem.study.fidelity` prices them so).
 
@@ -57,6 +59,8 @@ CYCLES = 6
 STEADY_CYCLES = 3
 #: Which code the points ran (set ``SPEED_ACCURACY_CODE``, e.g. to the commit of a snapshot).
 CODE = os.environ.get("SPEED_ACCURACY_CODE", "working tree")
+#: The cushions of the study, in the order ``--cushion all`` runs them.
+CUSHIONS = ("saf6060", "elastic15000", "elastic20000")
 #: Sensor outputs per cycle of an explicit point.
 EXPLICIT_OUTPUTS = 40
 
@@ -76,21 +80,19 @@ def settle_point(mesh_size: float, cushion: str = "saf6060", element: str = "qua
 
 def reference_points(cushion: str = "saf6060") -> list[dict]:
     pts = [settle_point(h, cushion) for h in (0.03, 0.02, 0.012, 0.008)]
-    for f in (50.0, 20.0):
-        pts += [point(cushion, f, "explicit", h) for h in (0.02, 0.012, 0.008)]
-    pts += [point(cushion, f, "explicit", 0.03) for f in (50.0, 20.0)]
-    pts += [point(cushion, 1.0, "implicit", h, 80) for h in (0.02, 0.012)]
+    for f in (50.0, 20.0, 10.0):
+        pts += [point(cushion, f, "explicit", h) for h in (0.03, 0.02, 0.012, 0.008)]
+    pts += [point(cushion, 1.0, "implicit", h, 80) for h in (0.03, 0.02, 0.012)]
     pts += [point(cushion, 1.0, "implicit", 0.012, n) for n in (20, 40)]
-    pts += [point(cushion, 1.0, "implicit", 0.03, 80)]
     return pts
 
 
 def sweep_points(cushion: str = "saf6060") -> list[dict]:
-    pts = [point(cushion, 20.0, "implicit", h, n) for h in (0.03, 0.02) for n in (10, 20, 40)]
-    pts += [point(cushion, 20.0, "implicit", 0.012, n) for n in (10, 20)]
-    pts += [point(cushion, 50.0, "implicit", h, n) for h in (0.012, 0.02) for n in (10, 20)]
-    pts += [point(cushion, 1.0, "implicit", 0.02, n) for n in (10, 20, 40)]
-    pts += [point(cushion, 1.0, "implicit", 0.03, 20), point(cushion, 1.0, "implicit", 0.012, 10)]
+    pts = [point(cushion, f, "implicit", h, n) for f in (10.0, 20.0) for h in (0.02, 0.012)
+           for n in (20, 40)]
+    pts += [point(cushion, f, "implicit", 0.03, 20) for f in (10.0, 20.0)]
+    pts += [point(cushion, 1.0, "implicit", h, n) for h in (0.03, 0.02) for n in (20, 40)]
+    pts += [point(cushion, 1.0, "implicit", 0.012, 10)]
     return pts
 
 
@@ -196,17 +198,19 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--set", choices=("reference", "sweep", "all", "variants"),
                         default="all")
-    parser.add_argument("--cushion", default="saf6060")
+    parser.add_argument("--cushion", default="saf6060",
+                        help="saf6060, elastic15000, elastic20000 or all")
     parser.add_argument("--reverse", action="store_true",
                         help="last point first (a second sweep sharing the results file)")
     args = parser.parse_args()
+    cushions = CUSHIONS if args.cushion == "all" else (args.cushion,)
     points = []
     if args.set in ("reference", "all"):
-        points += reference_points(args.cushion)
+        points += [p for c in cushions for p in reference_points(c)]
     if args.set in ("sweep", "all"):
-        points += sweep_points(args.cushion)
+        points += [p for c in cushions for p in sweep_points(c)]
     if args.set == "variants":
-        points += variant_points(args.cushion)
+        points += [p for c in cushions for p in variant_points(c)]
     new = run_missing(points[::-1] if args.reverse else points)
     print(json.dumps({"points_run": len(new), "wall_s": sum(r.get("wall_s", 0.0) for r in new),
                       "failed": sum("failed" in r for r in new)}))
