@@ -7,6 +7,8 @@ import scipy.sparse as sp
 
 from seatfem.contact.state import OPEN, ContactState
 
+_OPEN = int(OPEN)
+
 
 def pair_dofs(nodes: np.ndarray) -> np.ndarray:
     """Global dofs ``2·node + component`` of pairs' nodes: (p, n) nodes → (p, 2n) dofs."""
@@ -30,31 +32,48 @@ def scatter_matrix(n_points: int, dofs: np.ndarray, blocks: np.ndarray) -> sp.cs
 class PairCollector:
     """Per-slave results of one call and the pair blocks to scatter, filled pair group by group."""
 
-    def __init__(self, k: int, state: ContactState):
-        self.gap = np.full(k, np.inf)
+    def __init__(self, k: int, state: ContactState, *, inside: np.ndarray | None = None,
+                 gap: np.ndarray | None = None, segment: np.ndarray | None = None,
+                 xi: np.ndarray | None = None):
+        """Open nodes everywhere, or, given ``inside`` (k,) bool, the foot points ``segment``,
+        ``xi`` and line ``gap`` (each (k,)) of the nodes inside a segment."""
+        if inside is None:
+            self.gap = np.full(k, np.inf)
+            self.segment = np.full(k, -1, dtype=np.int64)
+            self.stick_xi = np.zeros(k)
+        else:
+            self.gap = np.where(inside, gap, np.inf)
+            self.segment = np.where(inside, segment, -1)
+            self.stick_xi = np.where(inside, xi, 0.0)
         self.normal, self.tangential = np.zeros(k), np.zeros(k)
-        self.segment = np.full(k, -1, dtype=np.int64)
-        self.stick_xi = np.zeros(k)
         self.slip, self.dissipation = state.slip.copy(), state.dissipation.copy()
         self.damping_work = state.damping_work.copy()
-        self.status = np.full(k, OPEN, dtype=np.int8)
+        self.status = np.full(k, _OPEN, dtype=np.int8)
         self.slave_force = np.zeros((k, 2))
         self._dofs, self._forces, self._blocks = [], [], []
 
-    def add(self, slaves: np.ndarray, nodes: np.ndarray, forces: np.ndarray, blocks) -> None:
-        """Pairs of slave indices ``slaves`` (p,), nodes (p, 3), forces (p, 6), blocks (p, 6, 6)."""
+    def add(self, slaves: np.ndarray, nodes: np.ndarray, forces: np.ndarray, blocks, *,
+            dofs: np.ndarray | None = None) -> None:
+        """Pairs of slave indices ``slaves`` (p,), nodes (p, 3), forces (p, 6), blocks (p, 6, 6);
+        ``dofs`` (p, 6), the nodes' :func:`pair_dofs`, where the caller has them already."""
         self.slave_force[slaves] = forces[:, :2]
-        self._dofs.append(pair_dofs(nodes))
+        self._dofs.append(pair_dofs(nodes) if dofs is None else dofs)
         self._forces.append(forces)
         if blocks is not None:
             self._blocks.append(blocks)
 
     def stacked_dofs(self) -> np.ndarray:
-        return np.concatenate(self._dofs) if self._dofs else np.zeros((0, 6), dtype=np.int64)
+        return _stacked(self._dofs, (0, 6), np.int64)
 
     def stacked_forces(self) -> tuple[np.ndarray, np.ndarray]:
-        forces = np.concatenate(self._forces) if self._forces else np.zeros((0, 6))
-        return self.stacked_dofs(), forces
+        return self.stacked_dofs(), _stacked(self._forces, (0, 6), float)
 
     def stacked_blocks(self) -> np.ndarray:
-        return np.concatenate(self._blocks) if self._blocks else np.zeros((0, 6, 6))
+        return _stacked(self._blocks, (0, 6, 6), float)
+
+
+def _stacked(groups: list[np.ndarray], empty_shape: tuple[int, ...], dtype) -> np.ndarray:
+    """The pair groups one after the other (the only group itself when there is one)."""
+    if len(groups) == 1:
+        return groups[0]
+    return np.concatenate(groups) if groups else np.zeros(empty_shape, dtype=dtype)

@@ -72,9 +72,13 @@ def return_mapping(normal_force: np.ndarray, xi: np.ndarray, stick_xi: np.ndarra
     """
     trial = -k_tangent * (xi - stick_xi) * length
     limit = friction * normal_force
-    slipping = np.abs(trial) >= limit      # so that μ = 0 is frictionless from the start
-    force = np.where(slipping, np.sign(trial) * limit, trial)
-    slip_increment = np.where(slipping, (np.abs(trial) - limit) / k_tangent, 0.0)
+    magnitude = np.abs(trial)
+    slipping = magnitude >= limit          # so that μ = 0 is frictionless from the start
+    if slipping.any():
+        force = np.where(slipping, np.sign(trial) * limit, trial)
+        slip_increment = np.where(slipping, (magnitude - limit) / k_tangent, 0.0)
+    else:                                  # all stick: the trial force stands
+        force, slip_increment = trial, np.zeros(trial.shape)
     new_stick = xi + force / (k_tangent * length)
     fresh = np.zeros(xi.shape, dtype=bool) if fresh is None else np.asarray(fresh, dtype=bool)
     return FrictionResult(force, slipping, slip_increment, new_stick, fresh)

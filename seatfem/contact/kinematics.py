@@ -35,6 +35,7 @@ import numpy as np
 # (d, t) = B @ (x_s, x_1, x_2): d = x_s − x_1, t = x_2 − x_1
 _I2 = np.eye(2)
 _B = np.block([[_I2, -_I2, np.zeros((2, 2))], [np.zeros((2, 2)), -_I2, _I2]])  # (4, 6)
+_ROTATE = np.array([[1.0], [-1.0]])   # (a_y, a_x) * _ROTATE = (a_y, −a_x), a quarter turn, (2, 1)
 
 
 @dataclass(frozen=True)
@@ -82,24 +83,36 @@ def segment_pair(xs: np.ndarray, x1: np.ndarray, x2: np.ndarray, second: bool = 
     (the segment runs left to right, so the master body is above it and its outward normal
     points down: a point below it has a positive gap).
     """
-    t = x2 - x1
-    d = xs - x1
-    L2 = np.einsum("pi,pi->p", t, t)
+    # component-major (2, p) inside, so that numpy's inner loops run over the pairs; the
+    # (p, 2) and (p, 6) results are transposed views
+    s_, a_, b_ = (np.asarray(v, dtype=float).T for v in (xs, x1, x2))
+    p = s_.shape[1]
+    tc, dc = b_ - a_, s_ - a_                      # t, d: (2, p)
+    tt, dt = tc * tc, dc * tc
+    L2 = tt[0] + tt[1]
     L = np.sqrt(L2)
-    th = t / L[:, None]
-    n = np.stack([th[:, 1], -th[:, 0]], axis=1)
-    xi = np.einsum("pi,pi->p", d, t) / L2
-    g = np.einsum("pi,pi->p", d, n)
-    w = d - 2.0 * xi[:, None] * t  # d − 2ξt = g n − ξ t
-    zeros = np.zeros_like(t)
-    d_xi = _to_q(np.concatenate([t / L2[:, None], w / L2[:, None]], axis=1))
-    d_len = _to_q(np.concatenate([zeros, th], axis=1))
-    d_gap = _to_q(np.concatenate([n, -xi[:, None] * n], axis=1))
+    thc = tc / L
+    nc = thc[::-1] * _ROTATE                       # (t̂_y, −t̂_x)
+    xi = (dt[0] + dt[1]) / L2
+    dn = dc * nc
+    g = dn[0] + dn[1]
+    wc = dc - 2.0 * xi * tc                        # d − 2ξt = g n − ξ t
+    # the gradients of gap, ξ and L in (d, t), (4, 3, p), mapped to q together → (6, 3, p)
+    grad = np.empty((4, 3, p))
+    grad[:2, 0] = nc
+    np.multiply(-xi, nc, out=grad[2:, 0])
+    np.divide(tc, L2, out=grad[:2, 1])
+    np.divide(wc, L2, out=grad[2:, 1])
+    grad[:2, 2] = 0.0
+    grad[2:, 2] = thc
+    in_q = (_B.T @ grad.reshape(4, 3 * p)).reshape(6, 3, p)
+    d_gap, d_xi, d_len = in_q[:, 0].T, in_q[:, 1].T, in_q[:, 2].T
+    t, d, th, n, w = tc.T, dc.T, thc.T, nc.T, wc.T
     if not second:
         return PairKinematics(g, xi, L, n, th, d_gap, d_xi, d_len)
-    eye = np.broadcast_to(_I2, (t.shape[0], 2, 2))
+    eye = np.broadcast_to(_I2, (p, 2, 2))
     outer = lambda a, b: a[:, :, None] * b[:, None, :]  # noqa: E731  (p,2)x(p,2) -> (p,2,2)
-    zero22 = np.zeros((t.shape[0], 2, 2))
+    zero22 = np.zeros((p, 2, 2))
     inv_L2, inv_L4 = (1.0 / L2)[:, None, None], (1.0 / L2 ** 2)[:, None, None]
     xi3 = xi[:, None, None]
     h_xi = _hessian_to_q(zero22, eye * inv_L2 - 2.0 * outer(t, t) * inv_L4,

@@ -31,16 +31,18 @@ from dataclasses import replace
 import numpy as np
 import scipy.sparse as sp
 
-from seatfem.contact.assembly import PairCollector, scatter_forces, scatter_matrix
+from seatfem.contact.assembly import PairCollector, pair_dofs, scatter_forces, scatter_matrix
 from seatfem.contact.friction import pair_forces, pair_tangent, return_mapping, reversed_slip
 from seatfem.contact.kinematics import segment_pair, unit_normals, vertex_pair
 from seatfem.contact.parameters import positive_per_node
 from seatfem.contact.penetration import PenetrationWarning, warn_deep_penetration  # noqa: F401
-from seatfem.contact.search import SegmentSearch, closest_segment
+from seatfem.contact.search import SegmentSearch
 from seatfem.contact.state import SLIP, STICK, ContactReport, ContactState
 from seatfem.contact.stick_transport import carried_stick_points
 from seatfem.contact.surface import MasterSurface, tributary_lengths
 from seatfem.errors import InputError, check_range
+
+_STICK, _SLIP = int(STICK), int(SLIP)     # plain ints: an enum member costs a lookup per use
 
 
 class PenaltyContact:
@@ -142,6 +144,11 @@ class PenaltyContact:
                  else check_range("reuse_distance", reuse_distance, 0.0))
         self.search = SegmentSearch(self.master_edges, self.slave_nodes, self.search_distance, reuse)
         self.end_extension = check_range("end_extension", end_extension, 0.0, 0.5)
+        # ξ range of a foot inside each segment: an open chain end reaches a little further
+        self._xi_low = np.where(self.surface.previous < 0, -self.end_extension, 0.0)
+        self._xi_high = np.where(self.surface.next < 0, 1.0 + self.end_extension, 1.0)
+        self._damped = bool(np.any(self.c_normal > 0.0))
+        self._deep_gap = -0.5 * self.element_size        # a gap below this warns
         self.warn_penetration = bool(warn_penetration)
         if slip_tangent not in ("consistent", "secant", "reversed"):
             raise InputError(f"slip_tangent = {slip_tangent!r} is not allowed: must be "
@@ -196,30 +203,27 @@ class PenaltyContact:
 
     # -- the work -------------------------------------------------------------------------------
     def _evaluate(self, x, dt, state, with_tangent, time=None, step=None):
-        x = np.asarray(x, dtype=float)
-        seg, xi_raw, distance, line_gap = closest_segment(x, self.master_edges, self.slave_nodes,
-                                                          self.search.candidates(x))
+        x = np.ascontiguousarray(x, dtype=float)
+        seg, xi_raw, distance, line_gap = self.search.closest(x)
         near = distance <= self.search_distance
-        # at an open end of the chain the end segment reaches a little further (end_extension)
-        low = np.where(self.surface.previous[seg] < 0, -self.end_extension, 0.0)
-        high = np.where(self.surface.next[seg] < 0, 1.0 + self.end_extension, 1.0)
+        low, high = self._xi_low[seg], self._xi_high[seg]
         inside = near & (xi_raw >= low) & (xi_raw <= high)
-        at_start, at_end = near & (xi_raw < low), near & (xi_raw > high)
-        neighbour = np.where(at_start, self.surface.previous[seg], self.surface.next[seg])
-        vertex = (at_start | at_end) & (neighbour >= 0)   # open chain ends: no contact
-        out = PairCollector(self.slave_nodes.size, state)
         # an open node remembers its foot point: if it touches in the next call, that is where
         # it entered, and its stick point starts there (friction acts in the first contact step)
-        out.gap[inside] = line_gap[inside]
-        out.segment[inside], out.stick_xi[inside] = seg[inside], xi_raw[inside]
+        out = PairCollector(self.slave_nodes.size, state, inside=inside, gap=line_gap,
+                            segment=seg, xi=xi_raw)
         self._segment_pairs(x, dt, state, np.flatnonzero(inside & (line_gap < 0.0)), seg, out,
                             with_tangent)
-        v = np.flatnonzero(vertex)
-        if v.size:
-            self._vertex_pairs(x, dt, state, v, seg[v], at_start[v], neighbour[v], out,
-                               with_tangent)
+        beyond = near & ~inside                          # the nearest point is a segment end
+        if beyond.any():
+            at_start = beyond & (xi_raw < low)
+            neighbour = np.where(at_start, self.surface.previous[seg], self.surface.next[seg])
+            v = np.flatnonzero(beyond & (neighbour >= 0))   # open chain ends: no contact
+            if v.size:
+                self._vertex_pairs(x, dt, state, v, seg[v], at_start[v], neighbour[v], out,
+                                   with_tangent)
         t_new, n_new = state.time + dt, state.increment + 1
-        if self.warn_penetration:
+        if self.warn_penetration and (out.gap < self._deep_gap).any():
             warn_deep_penetration(out.gap, self.element_size, self.slave_nodes, self._warned,
                                   t_new if time is None else time, n_new if step is None else step)
         length, arc, _ = self.surface.arc_length(x)
@@ -238,9 +242,9 @@ class PenaltyContact:
         (zero for a new contact or ``dt = 0``). Returns F_N, the effective stiffness (N/m) and
         the damping force (N), all ``(p,)``.
         """
-        k_eff = self.k_normal[j].copy()
+        k_eff = self.k_normal[j]
         damping_force = np.zeros(j.size)
-        if dt > 0.0 and np.any(self.c_normal > 0.0):
+        if dt > 0.0 and self._damped:
             previous = state.gap[j]
             known = np.isfinite(previous)
             rate = np.where(known, (gap - np.where(known, previous, 0.0)) / dt, 0.0)
@@ -248,6 +252,8 @@ class PenaltyContact:
             k_eff = k_eff + np.where(known, self.c_normal[j] / dt, 0.0)
         fn = self.k_normal[j] * (-gap) + damping_force
         pulling = fn < 0.0                               # damping may not pull the surfaces
+        if not pulling.any():
+            return fn, k_eff, damping_force
         return np.where(pulling, 0.0, fn), np.where(pulling, 0.0, k_eff), \
             np.where(pulling, 0.0, damping_force)
 
@@ -255,8 +261,10 @@ class PenaltyContact:
         """Pairs ``j`` that touch inside a segment: normal force and friction."""
         if not j.size:
             return
-        edges = self.master_edges[seg[j]]
-        kin = segment_pair(x[self.slave_nodes[j]], x[edges[:, 0]], x[edges[:, 1]], with_tangent)
+        nodes = np.column_stack([self.slave_nodes[j], self.master_edges[seg[j]]])   # (p, 3)
+        dofs = pair_dofs(nodes)                                                   # (p, 6)
+        at = x.reshape(-1)[dofs.T]               # (6, p): the pairs' coordinates, component-major
+        kin = segment_pair(at[0:2].T, at[2:4].T, at[4:6].T, with_tangent)
         out.gap[j] = kin.gap
         fn, k_eff, damping_force = self._normal_force(j, kin.gap, dt, state)
         stick_xi = carried_stick_points(self.surface, state, j, seg[j], kin.xi)
@@ -265,14 +273,16 @@ class PenaltyContact:
         f6 = pair_forces(kin, fn, result, self.k_tangent[j])
         out.normal[j], out.tangential[j] = fn, result.tangential_force
         out.segment[j], out.stick_xi[j] = seg[j], result.stick_xi
-        out.status[j] = np.where(result.slipping, SLIP, STICK)
-        out.slip[j] += result.slip_increment
-        out.dissipation[j] += np.abs(result.tangential_force) * result.slip_increment
-        closing = np.where(np.isfinite(state.gap[j]), state.gap[j] - kin.gap, 0.0)
-        out.damping_work[j] += damping_force * closing
+        out.status[j] = np.where(result.slipping, _SLIP, _STICK)
+        if result.slipping.any():                        # in stick both increments are 0
+            out.slip[j] += result.slip_increment
+            out.dissipation[j] += np.abs(result.tangential_force) * result.slip_increment
+        if self._damped:                                 # without damping its work stays 0
+            closing = np.where(np.isfinite(state.gap[j]), state.gap[j] - kin.gap, 0.0)
+            out.damping_work[j] += damping_force * closing
         blocks = (pair_tangent(kin, fn, k_eff, result, self.k_tangent[j], self.friction,
                                self._secant_pairs(state, j, result)) if with_tangent else None)
-        out.add(j, np.column_stack([self.slave_nodes[j], self.master_edges[seg[j]]]), f6, blocks)
+        out.add(j, nodes, f6, blocks, dofs=dofs)
 
     def _vertex_pairs(self, x, dt, state, v, seg, at_start, neighbour, out, with_tangent):
         """Point-to-point pairs at vertices; frictionless, the stick point is carried along."""
@@ -291,7 +301,7 @@ class PenaltyContact:
         fn, k_eff, _ = self._normal_force(w, g[touching], dt, state)
         out.normal[w] = fn
         out.segment[w], out.stick_xi[w] = state.segment[w], state.stick_xi[w]
-        out.status[w] = SLIP
+        out.status[w] = _SLIP
         dg = d_gap[touching]
         blocks = (-k_eff[:, None, None] * dg[:, :, None] * dg[:, None, :]
                   + fn[:, None, None] * h_gap[touching]) if with_tangent else None

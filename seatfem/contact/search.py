@@ -41,6 +41,7 @@ class SegmentSearch:
         self.tracked = np.unique(np.concatenate([self.slave_nodes, self.edges.ravel()]))
         self._x_at_search: np.ndarray | None = None
         self._candidates: np.ndarray | None = None
+        self._table: CandidateTable | None = None
         self.n_searches = 0
 
     def candidates(self, x: np.ndarray) -> np.ndarray:
@@ -51,12 +52,20 @@ class SegmentSearch:
         xt = x[self.tracked]
         if self._x_at_search is not None:
             moved = xt - self._x_at_search
-            if np.max(np.einsum("ij,ij->i", moved, moved), initial=0.0) <= self.reuse_distance ** 2:
+            if np.einsum("ij,ij->i", moved, moved).max(initial=0.0) <= self.reuse_distance ** 2:
                 return self._candidates
         self._candidates = self._search(x)
         self._x_at_search = xt.copy()
         self.n_searches += 1
         return self._candidates
+
+    def closest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """:func:`closest_segment` over the current candidates, ``(segment, xi, distance,
+        normal_gap)`` each ``(k,)``; the gather layout is kept until the next search."""
+        candidates = self.candidates(x)
+        if self._table is None or self._table.candidates is not candidates:
+            self._table = CandidateTable(self.edges, self.slave_nodes, candidates)
+        return self._table.closest(x)
 
     def _search(self, x: np.ndarray) -> np.ndarray:
         a, b = x[self.edges[:, 0]], x[self.edges[:, 1]]
@@ -93,7 +102,8 @@ def closest_segment(x: np.ndarray, edges: np.ndarray, slave_nodes: np.ndarray,
     """Nearest of the candidate segments of each slave node (closest-point projection).
 
     Each candidate is projected on, ``ξ = (x_s − x_1)·t/L²``, the foot clamped to the segment,
-    and the candidate with the nearest foot wins.
+    and the candidate with the nearest foot wins. (A search that is reused keeps its
+    :class:`CandidateTable`: :meth:`SegmentSearch.closest`.)
 
     Parameters
     ----------
@@ -106,28 +116,56 @@ def closest_segment(x: np.ndarray, edges: np.ndarray, slave_nodes: np.ndarray,
     nearest point is a vertex); distance : (k,) m (``inf`` where no candidate); normal_gap :
     (k,) ``(x_s − x_1)·n`` on that segment's line (the gap where 0 ≤ ξ ≤ 1).
     """
-    a = x[edges[:, 0]]
-    t = x[edges[:, 1]] - a
-    inv_L2 = 1.0 / (t[:, 0] ** 2 + t[:, 1] ** 2)
-    # one padding segment for the "none" entries, far away
-    a = np.vstack([a, [np.inf, np.inf]])
-    t = np.vstack([t, [0.0, 0.0]])
-    inv_L2 = np.append(inv_L2, 0.0)
-    xs = x[slave_nodes]
-    with np.errstate(invalid="ignore"):                         # padding: inf − inf, inf · 0
-        dx = xs[:, None, 0] - a[candidates, 0]                  # (k, c)
-        dy = xs[:, None, 1] - a[candidates, 1]
-        tx, ty = t[candidates, 0], t[candidates, 1]
-        xi = (dx * tx + dy * ty) * inv_L2[candidates]
-        clamped = np.clip(xi, 0.0, 1.0)
-        rx, ry = dx - clamped * tx, dy - clamped * ty
-        dist2 = rx * rx + ry * ry
-    dist2[~np.isfinite(dist2)] = np.inf
-    best = np.argmin(dist2, axis=1)
-    rows = np.arange(candidates.shape[0])
-    distance = np.sqrt(dist2[rows, best])
-    segment = np.where(np.isfinite(distance), candidates[rows, best], 0)   # 0: any valid index
-    length = np.sqrt(1.0 / np.where(inv_L2[segment] > 0, inv_L2[segment], np.inf))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        gap = (dx[rows, best] * ty[rows, best] - dy[rows, best] * tx[rows, best]) / length
-    return segment, xi[rows, best], distance, gap
+    return CandidateTable(edges, slave_nodes, candidates).closest(x)
+
+
+class CandidateTable:
+    """The candidate segments of each slave node, laid out so that one call gathers once.
+
+    Built once per search (it depends on the candidates only): the positions in ``x.ravel()``
+    of every candidate's two ends and of the slave nodes, ``(2, c, k)`` — component, candidate
+    slot, slave node — so that numpy's inner loops run over the k slave nodes. An empty slot
+    (``m`` in ``candidates``) points at segment 0 and is pushed to an infinite distance, so it
+    never wins.
+
+    Parameters
+    ----------
+    edges : (m, 2) int; slave_nodes : (k,) int; candidates : (k, c) int, ``m`` for none.
+    """
+
+    def __init__(self, edges: np.ndarray, slave_nodes: np.ndarray, candidates: np.ndarray):
+        m = edges.shape[0]
+        self.candidates = candidates
+        slots = candidates.T                                              # (c, k)
+        valid = slots < m
+        ends = edges[np.where(valid, slots, 0)]                           # (c, k, 2)
+        component = np.arange(2)[:, None, None]
+        self._first = 2 * ends[None, :, :, 0] + component                  # (2, c, k)
+        self._second = 2 * ends[None, :, :, 1] + component
+        self._slave = 2 * np.asarray(slave_nodes, dtype=np.int64)[None, None, :] + component
+        self._empty = np.where(valid, 0.0, np.inf)                        # (c, k)
+        self._column = np.arange(slots.shape[1])
+        self._flat_slots = slots.ravel()
+
+    def closest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``(segment, xi, distance, normal_gap)`` of :func:`closest_segment`, each ``(k,)``."""
+        flat = np.ascontiguousarray(x).reshape(-1)
+        a = flat[self._first]
+        d = flat[self._slave] - a                                         # x_s − x_1, (2, c, k)
+        t = flat[self._second] - a                                        # x_2 − x_1
+        with np.errstate(invalid="ignore"):
+            tt, dt = t * t, d * t
+            inv_L2 = 1.0 / (tt[0] + tt[1])                                # (c, k)
+            xi = (dt[0] + dt[1]) * inv_L2
+            r = d - np.minimum(np.maximum(xi, 0.0), 1.0) * t
+            rr = r * r
+            dist2 = np.fmin(rr[0] + rr[1] + self._empty, np.inf)          # NaN → inf
+        best = dist2.argmin(axis=0) * self._column.size + self._column   # flat (c, k) index
+        distance = np.sqrt(dist2.ravel()[best])
+        segment = np.where(np.isfinite(distance), self._flat_slots[best], 0)
+        inv_best = inv_L2.ravel()[best]
+        length = np.sqrt(1.0 / np.where(inv_best > 0, inv_best, np.inf))
+        d_best, t_best = d.reshape(2, -1)[:, best], t.reshape(2, -1)[:, best]
+        with np.errstate(invalid="ignore", divide="ignore"):
+            gap = (d_best[0] * t_best[1] - d_best[1] * t_best[0]) / length
+        return segment, xi.ravel()[best], distance, gap

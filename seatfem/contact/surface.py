@@ -65,6 +65,12 @@ class MasterSurface:
             first_open = int(np.flatnonzero(~self.closed)[0])
             raise InputError(f"{name}: chain {first_open} is open but a closed chain is needed")
         self.n_segments = m
+        # for arc_length: the dofs of each segment's ends (a then b, component, segment), where
+        # each chain starts among the ordered segments, and each segment's place in that order
+        self._end_dofs = 2 * edges.T[:, None, :] + np.arange(2)[None, :, None]   # (2, 2, m)
+        self._chain_head = self.start[:-1][self.chain[self.order]]
+        self._rank = np.empty(m, dtype=np.int64)
+        self._rank[self.order] = np.arange(m)
 
     @property
     def n_chains(self) -> int:
@@ -88,13 +94,13 @@ class MasterSurface:
         s_start : (m,) arc length from the chain's first node to each segment's first node.
         perimeter : (n_chains,) total length of each chain.
         """
-        t = x[self.edges[:, 1]] - x[self.edges[:, 0]]
-        length = np.hypot(t[:, 0], t[:, 1])
-        ordered = length[self.order]
-        cumulative = np.concatenate([[0.0], np.cumsum(ordered)])
-        s_ordered = cumulative[:-1] - cumulative[self.start[:-1]][self.chain[self.order]]
-        s_start = np.empty(self.n_segments)
-        s_start[self.order] = s_ordered
+        ends = np.ascontiguousarray(x).reshape(-1)[self._end_dofs]      # (2 ends, 2, m)
+        t = ends[1] - ends[0]
+        length = np.hypot(t[0], t[1])
+        cumulative = np.empty(self.n_segments + 1)
+        cumulative[0] = 0.0
+        np.cumsum(length[self.order], out=cumulative[1:])
+        s_start = (cumulative[:-1] - cumulative[self._chain_head])[self._rank]
         perimeter = cumulative[self.start[1:]] - cumulative[self.start[:-1]]
         return length, s_start, perimeter
 
