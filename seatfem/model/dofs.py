@@ -18,6 +18,9 @@ import scipy.sparse as sp
 from seatfem.errors import InputError
 
 
+_IDENTITY = np.eye(2)
+
+
 def rotation(theta: float) -> np.ndarray:
     """2×2 rotation matrix R(θ)."""
     c, s = np.cos(theta), np.sin(theta)
@@ -59,6 +62,11 @@ class DofMap:
         self._dof_of_flat = np.full(2 * n_points, -1, dtype=np.int64)
         self._dof_of_flat[self._flat] = np.arange(self.n_node_dofs)
         self._is_rigid = is_rigid
+        # (nodes, offsets d, first q index) of each rigid body, and the rotated offsets of the
+        # latest angle of each (the explicit loop asks for them three times per increment)
+        self._rigid = [(n, d, self.n_node_dofs + 3 * r)
+                       for r, (n, d) in enumerate(zip(self.rigid_nodes, self.offsets))]
+        self._rotated = [(None, None, None)] * len(self._rigid)
 
     # -- indices ------------------------------------------------------------------------
     def node_dofs(self, nodes: np.ndarray, component: int, what: str = "condition") -> np.ndarray:
@@ -78,35 +86,45 @@ class DofMap:
         return self.n_node_dofs + 3 * index + component
 
     # -- the map ------------------------------------------------------------------------
+    def _rotated_offsets(self, r: int, theta) -> tuple[np.ndarray, np.ndarray]:
+        """``(R(θ) − I) d_j`` and ``R(θ) d_j`` of rigid body ``r``'s nodes, ``(k_r, 2)`` each,
+        kept for the latest ``θ`` (the same products every time, so the values are too)."""
+        last, moved, rotated = self._rotated[r]
+        if last != theta:
+            d, R = self.offsets[r], rotation(theta)
+            last, moved, rotated = theta, d @ (R - _IDENTITY).T, d @ R.T
+            self._rotated[r] = (last, moved, rotated)
+        return moved, rotated
+
     def nodal(self, q: np.ndarray) -> np.ndarray:
         """Nodal displacements u(q), shape (n_points, 2); zero on inactive nodes."""
         u = np.zeros((self.n_points, 2))
         u.reshape(-1)[self._flat] = q[: self.n_node_dofs]
-        for r, (nodes, d) in enumerate(zip(self.rigid_nodes, self.offsets)):
-            ux, uy, theta = q[self.rigid_dof(r, 0): self.rigid_dof(r, 0) + 3]
-            u[nodes] = (ux, uy) + d @ (rotation(theta) - np.eye(2)).T
+        for r, (nodes, _, k) in enumerate(self._rigid):
+            u[nodes] = q[k: k + 2] + self._rotated_offsets(r, q[k + 2])[0]
         return u
 
     def nodal_velocity(self, q: np.ndarray, qdot: np.ndarray) -> np.ndarray:
-        """Nodal velocities v = G(q) q̇, shape (n_points, 2)."""
+        """Nodal velocities v = G(q) q̇, shape (n_points, 2): ``v_j = v_r + θ̇ e_z × R d_j``."""
         v = np.zeros((self.n_points, 2))
         v.reshape(-1)[self._flat] = qdot[: self.n_node_dofs]
-        for r, (nodes, d) in enumerate(zip(self.rigid_nodes, self.offsets)):
-            k = self.rigid_dof(r, 0)
-            rd = d @ rotation(q[k + 2]).T
-            v[nodes] = qdot[k: k + 2] + qdot[k + 2] * np.column_stack((-rd[:, 1], rd[:, 0]))
+        for r, (nodes, _, k) in enumerate(self._rigid):
+            rd = self._rotated_offsets(r, q[k + 2])[1]
+            normal = np.empty_like(rd)                       # e_z × R d_j = (−(Rd)_y, (Rd)_x)
+            np.negative(rd[:, 1], out=normal[:, 0])
+            normal[:, 1] = rd[:, 0]
+            v[nodes] = qdot[k: k + 2] + qdot[k + 2] * normal
         return v
 
     def reduce(self, f: np.ndarray, q: np.ndarray) -> np.ndarray:
         """Generalised force Gᵀ f from nodal forces f of shape (n_points, 2); returns (n_dof,)."""
         out = np.empty(self.n_dof)
         out[: self.n_node_dofs] = f.reshape(-1)[self._flat]
-        for r, (nodes, d) in enumerate(zip(self.rigid_nodes, self.offsets)):
-            k = self.rigid_dof(r, 0)
-            rd = d @ rotation(q[k + 2]).T
+        for r, (nodes, _, k) in enumerate(self._rigid):
+            rd = self._rotated_offsets(r, q[k + 2])[1]
             fj = f[nodes]
-            out[k: k + 2] = fj.sum(axis=0)
-            out[k + 2] = np.sum(rd[:, 0] * fj[:, 1] - rd[:, 1] * fj[:, 0])
+            out[k: k + 2] = np.add.reduce(fj, axis=0)
+            out[k + 2] = np.add.reduce(rd[:, 0] * fj[:, 1] - rd[:, 1] * fj[:, 0])
         return out
 
     def jacobian(self, q: np.ndarray) -> sp.csr_matrix:
