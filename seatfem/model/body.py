@@ -90,6 +90,7 @@ class Body:
         self._stress_buffer = np.empty((2, 2, n_qp, self.n_elements))    # dV P
         self._force_buffer = np.empty((2, n_en, self.n_elements))        # element forces
         self._zero_rate = np.zeros(len(self.cells))
+        self._bv_coefficients = (None, None)      # (c_d, L_e, their pressure coefficients)
         self.scatter = Scatter(self.cells, self.n_points)
         self.density = float(material.density)
         self.element_mass = self._hrz_mass()                              # (n_el, n_en)
@@ -162,7 +163,9 @@ class Body:
         rate = volumetric_rate(Fd, F2, J)                                  # (n_qp, n_el)
         wave, length, age = self._wave_speed(u_t, F, mat_state, state)
         bv = self.bulk_viscosity
-        pdV = bv.pressure(rate, self.density, wave, length)
+        if self._bv_coefficients[0] is not wave or self._bv_coefficients[1] is not length:
+            self._bv_coefficients = (wave, length) + bv.coefficients(self.density, wave, length)
+        pdV = bv.pressure_from(rate, *self._bv_coefficients[2:])
         pdV *= self._volumes_t
         add_pressure_stress(stress_volume, pdV, F2)
         power = float(np.einsum("qe,qe,qe->", pdV, rate, J))   # no BLAS call on the hot path
@@ -170,7 +173,9 @@ class Body:
         if with_damping:
             slope = bv.pressure_slope(rate, self.density, wave, length) * (J * self._volumes_t)
             C = damping_matrices(self.gradients, F2, J, slope.T)
-        return rate.mean(axis=0), power, C, (wave, length, age)
+        mean_rate = np.add.reduce(rate, axis=0)                          # mean over the points
+        mean_rate /= rate.shape[0]
+        return mean_rate, power, C, (wave, length, age)
 
     def _forces(self, u_t, v_t, F, F2, J, P, mat_state, state, with_damping=False):
         """Component-major element forces ``(2, n_en, n_el)`` (a work array of the body),

@@ -54,8 +54,23 @@ class BulkViscosity:
     def pressure(self, rate: np.ndarray, density: float, wave_speed: np.ndarray,
                  length: np.ndarray) -> np.ndarray:
         """``p₁ + p₂`` in Pa (negative in compression); all arguments broadcast, ``(...)``."""
-        quad = density * (self.quadratic * length) ** 2 * np.abs(rate) * np.minimum(rate, 0.0)
-        return self.linear * density * wave_speed * length * rate + quad
+        return self.pressure_from(rate, *self.coefficients(density, wave_speed, length))
+
+    def coefficients(self, density: float, wave_speed: np.ndarray, length: np.ndarray
+                     ) -> tuple[np.ndarray, np.ndarray]:
+        """``(b₁ ρ c_d L_e, ρ (b₂ L_e)²)`` in Pa·s and Pa·s²: the factors of ``ε̇_vol`` in the
+        pressure, which change only with the wave speed and the length (a body keeps them
+        while it keeps those)."""
+        return self.linear * density * wave_speed * length, density * (self.quadratic * length) ** 2
+
+    @staticmethod
+    def pressure_from(rate: np.ndarray, linear: np.ndarray, quadratic: np.ndarray) -> np.ndarray:
+        """``p = linear · ε̇_vol + quadratic · |ε̇_vol| min(0, ε̇_vol)`` from :meth:`coefficients`."""
+        quad = quadratic * np.abs(rate)
+        quad *= np.minimum(rate, 0.0)
+        out = linear * rate
+        out += quad
+        return out
 
     def pressure_slope(self, rate: np.ndarray, density: float, wave_speed: np.ndarray,
                        length: np.ndarray) -> np.ndarray:

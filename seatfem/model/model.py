@@ -86,6 +86,7 @@ class Model:
         self.dofs = DofMap(n_points, active, [r.nodes for r in self.rigid_bodies], offsets)
         self.n_dof = self.dofs.n_dof
         self._mass = self._assemble_mass()
+        self._weight = self._weight_force()
         self._dirichlet = [self._dirichlet_dofs(bc) for bc in dirichlet]
         self._prescribed_dofs, self._prescribed_owner = self._index_prescribed()
         self._loads = [self._load_dofs(load) for load in loads]
@@ -186,7 +187,8 @@ class Model:
         Cq = None if C is None else self.dofs.reduce_matrix(C, q)
         return self.dofs.reduce(f, q), Kq, Cq, trial
 
-    def external_force(self, q, t):
+    def _weight_force(self) -> np.ndarray:
+        """Gravity on the physical lumped mass, ``(n_dof,)`` in N (constant: made once)."""
         f = np.zeros(self.n_dof)
         n = self.dofs.n_node_dofs
         f[:n:2] = self._mass[:n:2] * self.gravity[0]
@@ -194,6 +196,10 @@ class Model:
         for r in range(len(self.rigid_bodies)):
             k = self.dofs.rigid_dof(r, 0)
             f[k: k + 2] = self.rigid_mass[r] * self.gravity
+        return f
+
+    def external_force(self, q, t):
+        f = self._weight.copy()
         for dofs, magnitude, amplitude in self._loads:
             np.add.at(f, dofs, magnitude * amplitude.value(t))
         return f
