@@ -1,6 +1,8 @@
 """Evaluate a material kernel over blocks of points.
 
-Large batches are cut into blocks of :data:`BLOCK` points. Each block's temporaries (a few
+Large batches are cut into equal blocks of about :data:`BLOCK` points (``round(n / BLOCK)``
+of them, so between ⅔ and 2 × BLOCK each: a short last block would cost a whole block's
+Python overhead for a few points, and 5,000 points run as one block, not as 4,096 + 904). Each block's temporaries (a few
 dozen arrays of ``BLOCK`` floats, or ``BLOCK × 6`` for symmetric tensors) then stay in cache and
 are recycled by the allocator instead of being fresh memory pages on every call, which makes
 the stress call 2–3× faster for the 10⁴–10⁵ points of a cushion mesh. After the first block the
@@ -71,6 +73,16 @@ def _view(output, block):
     return output[block]
 
 
+def block_bounds(n: int) -> list[int]:
+    """Boundaries ``[0, …, n]`` of ``max(1, round(n / BLOCK))`` blocks of (nearly) equal size.
+
+    >>> block_bounds(5000), block_bounds(3 * BLOCK)[1] == BLOCK
+    ([0, 5000], True)
+    """
+    count = max(1, round(n / BLOCK))
+    return [n * k // count for k in range(count + 1)]
+
+
 def blockwise(kernel, F: np.ndarray, state, *args):
     """Run ``kernel(F_block, state_block, *args, out=None) -> tuple of outputs`` over blocks of points.
 
@@ -90,13 +102,14 @@ def blockwise(kernel, F: np.ndarray, state, *args):
     """
     shape = F.shape[:-2]
     n = math.prod(shape)
-    if n <= BLOCK:
+    bounds = block_bounds(n)
+    if len(bounds) == 2:
         return kernel(F, state, *args)
     flat_F = F.reshape((n, 3, 3))
     flat_state = _map_state(state, lambda x: x.reshape((n,) + x.shape[len(shape):]))
     outputs = None
-    for start in range(0, n, BLOCK):
-        block = slice(start, min(start + BLOCK, n))
+    for start, stop in zip(bounds[:-1], bounds[1:]):
+        block = slice(start, stop)
         views = None if outputs is None else [_view(o, block) for o in outputs]
         try:
             results = kernel(flat_F[block], _map_state(flat_state, lambda x: x[block]), *args, out=views)
