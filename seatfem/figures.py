@@ -142,16 +142,17 @@ def _speed_accuracy(out: Path, quick: bool) -> list:
     return speed_accuracy_figures(out, quick)
 
 
-_SWEEP = "measured by `python bench/speed_accuracy_reference.py --set all && python bench/speed_accuracy.py` (bench/results/)"
+_SWEEP = "measured by `python bench/speed_accuracy_reference.py --set all --cushion all && python bench/speed_accuracy.py` (bench/results/)"
 SPEED_ACCURACY_ENTRIES = (
     ("speed_accuracy_settle.png", f"error of the settled pressure at B against CPU time, log-log, with "
-     f"the Pareto front; {_SWEEP}"),
+     f"the Pareto front and the reference's uncertainty, one panel for each cushion; {_SWEEP}"),
     ("speed_accuracy_1hz.png", f"error of the B amplitude against CPU time at 1 Hz with the front and "
-     f"what --integrator auto picks; {_SWEEP}"),
-    ("speed_accuracy_20hz.png", f"the same at 20 Hz; {_SWEEP}"),
-    ("speed_accuracy_50hz.png", f"the same at 50 Hz; {_SWEEP}"),
+     f"what --integrator auto picks, one panel for each cushion; {_SWEEP}"),
+    ("speed_accuracy_10hz.png", f"the same at 10 Hz, for each cushion; {_SWEEP}"),
+    ("speed_accuracy_20hz.png", f"the same at 20 Hz, for each cushion; {_SWEEP}"),
+    ("speed_accuracy_50hz.png", f"the same at 50 Hz, for each cushion; {_SWEEP}"),
     ("run_cost.png", f"CPU time per cycle (explicit, HHT) and of the settle against mesh size, with "
-     f"fitted exponents; {_SWEEP}"),
+     f"fitted exponents, for each cushion; {_SWEEP}"),
     ("explicit_cost.png", "explicit increment cost per element-cycle against element count, 1k-100k; "
      "measured by `python bench/explicit_throughput.py --repeats 3` (bench/results/)"),
 )

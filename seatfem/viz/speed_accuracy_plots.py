@@ -1,21 +1,26 @@
 """Speed-versus-accuracy charts from the measured results in ``bench/results/``.
 
-* :func:`error_cost_figure` — relative error against cost (CPU time), log–log, every measured point
-  with its Pareto front and the accuracy target (``speed_accuracy_<case>.png``);
+* :func:`error_cost_figure` — per frequency (and for the settle) one chart with a panel per
+  cushion that has data: relative error against cost (CPU time), log–log, every measured point
+  with its Pareto front, the accuracy target, the reference's uncertainty and the point
+  ``choose_fidelity`` picks (``speed_accuracy_<case>.png``; the panels:
+  :mod:`seatfem.viz.speed_accuracy_panels`);
 * :func:`explicit_cost_figure` — the explicit increment's cost per element-cycle and per
   increment against the element count (``explicit_cost.png``);
 * :func:`run_cost_figure` — CPU time of one vibration cycle (and of the settle) against the
-  mesh size, explicit and HHT, with the fitted exponents (``run_cost.png``);
+  mesh size, explicit and HHT, every cushion, with the fitted exponents (``run_cost.png``);
 * :func:`speed_accuracy_figures` — all of them, from the committed JSON (no run is repeated).
 
-Each chart's caption names the bench command that measured its data.
+``speed_accuracy.json`` holds one entry per cushion under ``"cushions"`` (``references``,
+``points``, ``fronts``, ``fits``, ``goals``, each keyed by case: ``"settle"``, ``"1"``, ``"10"``,
+``"20"``, ``"50"``). Each chart's caption names the bench command that measured its data.
 """
 
 from __future__ import annotations
 
 import json
 import re
-import textwrap
+import statistics
 from pathlib import Path
 
 import matplotlib
@@ -23,85 +28,80 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
+
+from seatfem.study.cushions import Cushion  # noqa: E402
+from seatfem.viz.speed_accuracy_panels import (ERROR_FLOOR, CushionPanel, draw_panel,  # noqa: E402
+                                               legend_handles, plotted)
+from seatfem.viz.study_figures import CUSHION_COLOURS, new_figure, save  # noqa: E402
 
 #: Where the bench scripts keep their measured results (in the source tree).
 RESULTS_DIR = Path(__file__).resolve().parents[2] / "bench" / "results"
-#: Pixel size of every chart: (width, height) at :data:`DPI`.
+#: Pixel size of every chart: (width, height).
 SIZE_PX = (1200, 800)
-DPI = 100
-SPEED_ACCURACY_COMMAND = ("python bench/speed_accuracy_reference.py --set all && "
+SPEED_ACCURACY_COMMAND = ("python bench/speed_accuracy_reference.py --set all --cushion all && "
                           "python bench/speed_accuracy.py")
 THROUGHPUT_COMMAND = "python bench/explicit_throughput.py --repeats 3"
-#: Titles and the error plotted per case of ``speed_accuracy.json``.
-CASES = {"settle": ("the settle (15 s)", "settled_pressure_B_Pa", "settled pressure at B"),
-         "1": ("1 Hz", "steady_amplitude_B_Pa", "B amplitude"),
-         "20": ("20 Hz", "steady_amplitude_B_Pa", "B amplitude"),
-         "50": ("50 Hz", "steady_amplitude_B_Pa", "B amplitude")}
-_MARKERS = {"explicit": "o", "implicit": "s"}
+#: Per case of ``speed_accuracy.json``: its file name, title, plotted figure and what that is.
+CASES = {"settle": ("settle", "the settle (15 s)", "settled_pressure_B_Pa",
+                    "settled pressure at B"),
+         "1": ("1hz", "1 Hz", "steady_amplitude_B_Pa", "B amplitude"),
+         "10": ("10hz", "10 Hz", "steady_amplitude_B_Pa", "B amplitude"),
+         "20": ("20hz", "20 Hz", "steady_amplitude_B_Pa", "B amplitude"),
+         "50": ("50hz", "50 Hz", "steady_amplitude_B_Pa", "B amplitude")}
 
 
-def _figure():
-    return plt.subplots(figsize=(SIZE_PX[0] / DPI, SIZE_PX[1] / DPI), dpi=DPI)
+def case_panels(data: dict, case: str, figure: str) -> list[CushionPanel]:
+    """The panels of ``case``: one per cushion (study order) with a point that has an error on
+    ``figure``."""
+    panels = []
+    for cushion in Cushion:
+        entry = data.get("cushions", {}).get(cushion.value, {})
+        goal = entry.get("goals", {}).get(case) or {}
+        panel = CushionPanel(cushion, entry.get("points", {}).get(case, []),
+                             entry.get("fronts", {}).get(case, []),
+                             entry.get("references", {}).get(case, {}).get(figure, {}), goal)
+        if plotted(panel, figure):
+            panels.append(panel)
+    return panels
 
 
-def _save(fig, path: Path, caption: str, right: float = 0.97) -> Path:
-    fig.text(0.01, 0.01, textwrap.fill(caption, 150), ha="left", va="bottom", fontsize=8)
-    fig.subplots_adjust(bottom=0.17, top=0.92, left=0.09, right=right)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=DPI)
-    plt.close(fig)
-    return path
-
-
-def error_cost_figure(points: list[dict], front: list[str], figure: str, title: str,
-                      path: Path, target: float = 0.02, chosen: str | None = None,
-                      caption: str = "", what: str = "", uncertainty: float = 0.0) -> Path:
-    """Error on ``figure`` against cost (CPU s) for ``points`` (dicts with ``label``,
-    ``integrator``, ``mesh_size_m``, ``cost_s`` and ``errors``), the front (labels, cheap to
-    dear) joined by a line, the target as a horizontal line, errors below 0.1 % at 0.1 %,
-    ``chosen`` ringed; ``what`` names
-    the quantity on the y axis; errors below the reference's ``uncertainty`` lie in a grey
-    band (the reference cannot tell them apart)."""
-    fig, ax = _figure()
+def error_cost_figure(panels: list[CushionPanel], figure: str, title: str, path: Path,
+                      target: float = 0.02, caption: str = "", what: str = "",
+                      settle: bool = False) -> Path:
+    """Error on ``figure`` against cost (CPU s), one panel per entry of ``panels`` side by
+    side on shared log–log axes (:func:`~seatfem.viz.speed_accuracy_panels.draw_panel`), one
+    legend over them; the same mesh size has the same colour in every panel. ``what`` names
+    the quantity on the y axis; ``settle`` marks the points as settles."""
+    points = [p for panel in panels for p in plotted(panel, figure)]
     sizes = sorted({p["mesh_size_m"] for p in points})
     colours = dict(zip(sizes, plt.cm.viridis(np.linspace(0.0, 0.85, max(len(sizes), 1)))))
-    floor = 1e-3                                   # errors below it are drawn at it (log axis)
-    for p in points:
-        if figure not in p["errors"]:
-            continue
-        ax.scatter(p["cost_s"], max(p["errors"][figure], floor), s=46,
-                   marker=_MARKERS.get(p["integrator"], "^"), color=colours[p["mesh_size_m"]],
-                   edgecolor="k" if p.get("element", "quad") == "quad" else "r", zorder=3)
-        text = p["label"] + (" (the reference run)" if p["errors"][figure] == 0.0 else "")
-        ax.annotate(text, (p["cost_s"], max(p["errors"][figure], floor)), fontsize=7,
-                    xytext=(4, 3), textcoords="offset points")
-    on_front = [next(p for p in points if p["label"] == name) for name in front]
-    if on_front:
-        ax.plot([p["cost_s"] for p in on_front],
-                [max(p["errors"][figure], floor) for p in on_front], "k--", lw=1,
-                label="Pareto front", zorder=2)
-    if chosen is not None and any(p["label"] == chosen for p in points):
-        c = next(p for p in points if p["label"] == chosen)
-        ax.scatter(c["cost_s"], max(c["errors"][figure], floor), s=260, facecolor="none",
-                   edgecolor="tab:red", lw=2, label=f"choose_fidelity: {chosen}", zorder=4)
-    ax.axhline(target, color="tab:red", lw=1, ls=":", label=f"target {target:.0%}")
-    if uncertainty > floor:
-        ax.axhspan(floor / 2, uncertainty, color="0.85", zorder=0,
-                   label=f"reference uncertainty {uncertainty:.1%}")
-    for size in sizes:
-        ax.scatter([], [], color=colours[size], marker="o", label=f"mesh {1e3 * size:g} mm")
-    ax.scatter([], [], color="w", edgecolor="k", marker="o", label="explicit")
-    ax.scatter([], [], color="w", edgecolor="k", marker="s", label="HHT/N: N increments a cycle")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    costs = [p["cost_s"] for p in points if figure in p["errors"]]
-    ax.set_xlim(min(costs) / 1.3, max(costs) * 2.0)     # room for the labels on the right
-    ax.set_xlabel("CPU time of the run, s (one core; the wall time on an idle core)")
-    ax.set_ylabel(f"relative error of the {what or figure}")
-    ax.set_title(f"Speed versus accuracy, SAF 6060, {title}")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8, loc="lower left")
-    return _save(fig, path, caption)
+    fig = new_figure(SIZE_PX)
+    fig.get_layout_engine().set(h_pad=0.12)   # inches: keeps the x label clear of a long caption
+    grid = fig.add_gridspec(2, len(panels), height_ratios=(1, 11))
+    legend_axes = fig.add_subplot(grid[0, :])          # a row of its own: the layout makes room
+    legend_axes.axis("off")
+    axes = [fig.add_subplot(grid[1, 0])]
+    axes += [fig.add_subplot(grid[1, k], sharex=axes[0], sharey=axes[0])
+             for k in range(1, len(panels))]
+    for ax, panel in zip(axes, panels):
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        draw_panel(ax, panel, figure, target, colours, settle)
+    costs = [p["cost_s"] for p in points]
+    top = max([target] + [p["errors"][figure] for p in points])
+    axes[0].set_xlim(min(costs) / 1.4, max(costs) * 1.8)     # room for the labels on the right
+    axes[0].set_ylim(ERROR_FLOOR / 1.6, top * 2.5)   # room for the pick's note
+    axes[0].set_ylabel(f"relative error of the {what or figure}, %")
+    for ax in axes:
+        ax.set_xlabel("CPU time of the run, s")
+    fig.suptitle(f"Speed versus accuracy, {title}")
+    handles = legend_handles(panels, figure, target, colours, settle)
+    legend_axes.legend(handles=handles, loc="center", ncols=min(len(handles), 7), fontsize=8)
+    for ax in axes[1:]:
+        ax.tick_params(labelleft=False)
+    return save(fig, path, caption)
 
 
 def _by_size(throughput: dict, key: str) -> tuple[np.ndarray, np.ndarray]:
@@ -113,7 +113,8 @@ def _by_size(throughput: dict, key: str) -> tuple[np.ndarray, np.ndarray]:
 def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Path:
     """µs per element-cycle and ms per increment against the element count (log–log), with
     the 0.3 µs goal and the fitted growth exponent."""
-    fig, ax = _figure()
+    fig = new_figure(SIZE_PX)
+    ax = fig.add_subplot()
     n, us = _by_size(throughput, "us_per_element_cycle")
     _, per_inc = _by_size(throughput, "s_per_increment")
     ax.loglog(n, us, "o-", color="tab:blue", label="µs per element-cycle")
@@ -128,84 +129,123 @@ def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Pat
     ax.legend(lines[0][0] + lines[1][0], lines[0][1] + lines[1][1], fontsize=9, loc="upper center")
     ax.set_title("Cost of one explicit central-difference increment")
     ax.grid(True, which="both", alpha=0.3)
-    return _save(fig, path, caption, right=0.92)          # room for the right axis
+    return save(fig, path, caption)
+
+
+#: Per fit of ``fits``: marker, line style, legend text and the cost key.
+RUN_COST_STYLES = {"explicit": ("o", "-", "explicit, one 20 Hz cycle", "cycle_cost_s"),
+                   "implicit": ("s", "--", "HHT/20, one 20 Hz cycle", "cycle_cost_s"),
+                   "settle": ("^", ":", "quasi-static settle", "cost_s")}
 
 
 def run_cost_figure(fits: dict, path: Path, caption: str = "") -> Path:
     """CPU time of one vibration cycle (explicit at 20 Hz, HHT with 20 increments a cycle)
-    and of the settle against the mesh size, with the fitted ``cost ∝ h^b``."""
-    fig, ax = _figure()
-    styles = {"explicit": ("o", "tab:blue", "explicit, one 20 Hz cycle", "cycle_cost_s"),
-              "implicit": ("s", "tab:orange", "HHT/20, one cycle", "cycle_cost_s"),
-              "settle": ("^", "tab:green", "quasi-static settle", "cost_s")}
-    for name, (marker, colour, text, key) in styles.items():
-        if name not in fits:
-            continue
-        fit = fits[name]
-        h, c = np.array(fit["mesh_size_m"]), np.array(fit[key])
-        ax.loglog(1e3 * h, c, marker, color=colour, ls="none")
-        grid = np.geomspace(h.min(), h.max(), 20)
-        ax.loglog(1e3 * grid, fit["coefficient"] * grid ** fit["exponent"], "-", color=colour,
-                  label=f"{text}: ∝ h^{fit['exponent']:.2f}")
+    and of the settle against the mesh size, with the fitted ``cost ∝ h^b``, for every
+    cushion in ``fits`` (``{Cushion: {"explicit"|"implicit"|"settle": fit}}``): colour per
+    cushion, marker and line style per method."""
+    fig = new_figure(SIZE_PX)
+    ax = fig.add_subplot()
+    handles, sizes = [], set()
+    for cushion, by_method in fits.items():
+        colour = CUSHION_COLOURS[cushion]
+        for name, (marker, line, text, key) in RUN_COST_STYLES.items():
+            if name not in by_method:
+                continue
+            fit = by_method[name]
+            h, c = np.array(fit["mesh_size_m"]), np.array(fit[key])
+            sizes.update(h)
+            ax.loglog(1e3 * h, c, marker, color=colour, ls="none", markeredgecolor="k")
+            grid = np.geomspace(h.min(), h.max(), 20)
+            ax.loglog(1e3 * grid, fit["coefficient"] * grid ** fit["exponent"], line,
+                      color=colour)
+            handles.append(Line2D([], [], color=colour, ls=line, marker=marker,
+                                  markeredgecolor="k",
+                                  label=f"{cushion.label}, {text}: ∝ h^{fit['exponent']:.2f}"))
+    ax.set_xticks(sorted(1e3 * h for h in sizes), [f"{1e3 * h:g}" for h in sorted(sizes)])
+    ax.xaxis.set_minor_formatter(NullFormatter())
     ax.set_xlabel("far-field mesh size h, mm")
     ax.set_ylabel("CPU time, s (one core)")
-    ax.set_title("Run cost against mesh size, SAF 6060 scene")
+    ax.set_title("Run cost against mesh size, the paper scene on each cushion")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=9)
-    return _save(fig, path, caption)
+    ax.legend(handles=handles, fontsize=9)
+    return save(fig, path, caption)
 
 
 def _number(value) -> str:
     return f"{value:.2g}" if isinstance(value, (int, float)) else str(value)
 
 
-def _other_codes(data: dict) -> str:
-    """``; @code: ...`` for the points of other codes, with their control's cost ratio."""
-    speeds = data.get("code_speed") or {}
-    if not speeds:
-        return ""
-    text = ", ".join(f"{name} took {ratio:.2f}× the CPU time of {data.get('main_code')}"
-                     for name, ratio in speeds.items())
-    return f" (@code: ran on that later code, red edge: Tri3; its control {text})"
+def _sizes(sizes) -> str:
+    return "/".join(f"{1e3 * h:g}" for h in sizes or []) + " mm"
+
+
+def _references(panels: list[CushionPanel]) -> str:
+    """``SAF 6060 1405 Pa, monotone over 8/12/20 mm, uncertainty 0.4 %; ...``."""
+    return "; ".join(
+        f"{p.cushion.label} {p.reference.get('value', float('nan')):.4g} Pa, "
+        f"{p.reference.get('behaviour', '?')} over {_sizes(p.reference.get('sizes'))}"
+        + (" + HHT step error" if "step_shift" in p.reference else "")
+        + f", uncertainty {p.reference.get('uncertainty', 0.0):.1%}" for p in panels)
+
+
+def _other_codes(data: dict, panels: list[CushionPanel]) -> str:
+    """A sentence on the drawn points of other codes (``... @code``, marked ``*``): each code's
+    median CPU-time ratio to the main code over their common control points (``code_speed``)."""
+    drawn = {m.group(1) for panel in panels for p in panel.points
+             if (m := re.search(r"@(\S+)", p["label"]))}
+    ratios = {}
+    for name, ratio in (data.get("code_speed") or {}).items():
+        ratios.setdefault(name.split(":", 1)[0], []).append(ratio)
+    parts = [f"{code}, " + (f"{statistics.median(ratios[code]):.2f}× the CPU time (median of "
+                            f"{len(ratios[code])} control points)" if code in ratios
+                            else "no control point") for code in sorted(drawn)]
+    return f" *: ran on another code ({'; '.join(parts)})." if parts else ""
+
+
+def case_caption(data: dict, where: str, what: str, panels: list[CushionPanel],
+                 settle: bool) -> str:
+    """The caption of one error-cost chart: data source, references, how the points ran."""
+    runs = ("The settle of each point, its CPU time alone" if settle else
+            f"{data.get('cycles', '?')} cycles a point (steady figures over the last 3)")
+    return (f"{where}. References of the {what}: {_references(panels)}. "
+            f"{runs}, one run each; errors below {ERROR_FLOOR:.1%} (ref.: the reference run "
+            "itself, error 0) drawn at that floor; fronts over the main code's points; CPU time "
+            "of one core (the wall time on an idle core)." + _other_codes(data, panels))
 
 
 def speed_accuracy_figures(out: Path, quick: bool = False,
                            results_dir: Path | None = None) -> list[Path]:
     """Every speed-accuracy chart into ``out`` from ``results_dir`` (default
     :data:`RESULTS_DIR`): ``speed_accuracy.json`` and ``explicit_throughput.json``. ``quick``
-    changes nothing (the data are measured already). Missing files skip their charts."""
+    changes nothing (the data are measured already). Missing files skip their charts; a case
+    no cushion has data for has no chart, a cushion without data no panel."""
     out, results = Path(out), Path(results_dir or RESULTS_DIR)
     written = []
     study = results / "speed_accuracy.json"
     if study.exists():
         data = json.loads(study.read_text())
-        where = f"Data: `{SPEED_ACCURACY_COMMAND}` (bench/results/speed_accuracy.json)"
-        for case, (title, figure, what) in CASES.items():
-            points = data["points"].get(case)
-            if not points or not any(figure in p["errors"] for p in points):
+        where = (f"Data: `{data.get('command', SPEED_ACCURACY_COMMAND)}` "
+                 f"(bench/results/speed_accuracy.json, code {data.get('main_code', '?')})")
+        for case, (name, title, figure, what) in CASES.items():
+            panels = case_panels(data, case, figure)
+            if not panels:
                 continue                              # not measured, or no reference yet
-            goal = data.get("goals", {}).get("per_frequency", {}).get(case, {})
-            chosen = (goal.get("chosen_measured") or {}).get("label")
-            name = "settle" if case == "settle" else f"{case}hz"
-            ref = data["references"][case].get(figure, {})
-            caption = (f"{where}. Error of the {what} against the reference "
-                       f"{ref.get('value', float('nan')):.4g} Pa ({ref.get('behaviour', '?')} over "
-                       f"meshes {ref.get('sizes')}, uncertainty {ref.get('uncertainty', 0):.1%}); "
-                       f"{data['cycles']} cycles per point, steady figures over the last 3; "
-                       "one run per point; the front is drawn over the main code's points"
-                       + _other_codes(data) + ".")
-            written.append(error_cost_figure(points, data["fronts"][case], figure, title,
+            settle = case == "settle"
+            caption = case_caption(data, where, what, panels, settle)
+            written.append(error_cost_figure(panels, figure, title,
                                              out / f"speed_accuracy_{name}.png",
-                                             data["target"], chosen, caption, what,
-                                             ref.get("uncertainty", 0.0)))
-        if data.get("fits"):
-            written.append(run_cost_figure(data["fits"], out / "run_cost.png", where + "."))
+                                             data.get("target", 0.02), caption, what, settle))
+        fits = {c: data["cushions"][c.value]["fits"] for c in Cushion
+                if data.get("cushions", {}).get(c.value, {}).get("fits")}
+        if fits:
+            written.append(run_cost_figure(fits, out / "run_cost.png", where + ". CPU seconds of "
+                                           "one core; fits are least squares in logs."))
     throughput = results / "explicit_throughput.json"
     if throughput.exists():
         info = json.loads(throughput.read_text())
         written.append(explicit_cost_figure(
             info, out / "explicit_cost.png",
             f"Data: `{THROUGHPUT_COMMAND}` (bench/results/explicit_throughput.json, code "
-            f"{info.get('code', '?')}, load average {_number(info.get('load_average_1min'))}); pure "
-            "numpy, one core, median of the repeats."))
+            f"{info.get('code', '?')}, load average {_number(info.get('load_average_1min'))}); "
+            "pure numpy, one core, median of the repeats."))
     return written
