@@ -3,7 +3,9 @@
 A muscle block (Quad4R, polynomial + Prony, ``muscle()``) pressed by gravity and a top load
 into a cushion (Quad4R, SAF 6060 hyperfoam + Prony, ``saf6060()``) through penalty contact
 with friction; cushion base fixed. Half the elements in each part. For each size the run first
-settles 100 increments into contact (past the chatter of the first impact), then times runs
+settles into contact (chunks of 100 increments until half the slave nodes carry pressure: the
+first overlap pushes the surfaces apart until the load's wave has crossed the tissue, about
+3 ms, which is more than 100 increments at 100k elements), then times runs
 of ``--increments`` and of twice as many increments of ``CentralDifference`` (stable step
 re-estimated every 100 increments): their difference is the cost of that many increments
 without the start-up of a run. It reports µs per element-cycle; a least-squares fit of
@@ -191,13 +193,37 @@ def breakdown(model, state, repeats: int) -> dict[str, float]:
     return parts
 
 
+def slaves_in_contact(model, state) -> int:
+    """Slave nodes of the model's contact that carry pressure in ``state``."""
+    report = model.contacts[0].report(model.current_positions(state.q), state.system_state.contacts[0])
+    return int(np.sum(report.pressure > 0))
+
+
+def settle_into_contact(model, integrator, start, dt: float, chunk: int = 100,
+                        max_chunks: int = 40):
+    """Run chunks of ``chunk`` increments until half the slave nodes are in contact.
+
+    The initial overlap pushes the surfaces apart at once, while the load reaches the interface
+    only after its wave has crossed the tissue (``h / c_d``, about 3 ms): a fixed number of
+    increments, whose duration shrinks with the element size, can end with the surfaces apart
+    (at 100k elements 100 increments last 1.2 ms, and no slave node was in contact). Raises
+    RuntimeError if contact is not reached within ``max_chunks`` chunks.
+    """
+    state, needed = start, 0.5 * model.contacts[0].slave_nodes.size
+    for _ in range(max_chunks):
+        state = integrator.advance(model, state, state.time + chunk * dt)
+        if slaves_in_contact(model, state) >= needed:
+            return state
+    raise RuntimeError(f"no contact after {max_chunks * chunk} settling increments")
+
+
 def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
     model = build(n_elements)
     n_el = sum(b.n_elements for b in model.bodies)
     start = initial_state(model)
     dt = CentralDifference().safety_factor * model.stable_time_step(start.q, start.system_state)
     cd = CentralDifference(reestimate_every=100)
-    settled = cd.advance(model, start, 100 * dt)   # past the first contact chatter
+    settled = settle_into_contact(model, cd, start, dt)
     samples, shares = [], []
     for _ in range(repeats):   # the difference of two run lengths removes the start-up cost
         t0 = time.perf_counter()
@@ -215,8 +241,7 @@ def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
     parts = breakdown(model, end, 3 * repeats)
     for key in shares[0]:
         parts[key] = float(np.median([share[key] for share in shares]))
-    in_contact = int(np.sum(model.contacts[0].report(model.current_positions(end.q),
-                                                     end.system_state.contacts[0]).pressure > 0))
+    in_contact = slaves_in_contact(model, end)
     oldest = end           # step on until the kept scales are at their oldest, then compare
     interval = model.bodies[0].bulk_viscosity.wave_speed_interval
     for _ in range(interval):
@@ -228,7 +253,10 @@ def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
                 for b, bs in zip(model.bodies, oldest.system_state.bodies))
     figures = {"n_elements": n_el, "s_per_increment": per_increment,
                "us_per_element_cycle": 1e6 * per_increment / n_el,
-               "slave_nodes_in_contact": in_contact, "stable_step_s": dt / 0.9,
+               "slave_nodes_in_contact": in_contact,
+               "slave_nodes": int(model.contacts[0].slave_nodes.size),
+               "settle_increments": settled.increment - start.increment,
+               "settle_time_s": settled.time - start.time, "stable_step_s": dt / 0.9,
                "bulk_viscosity_scale_drift": drift}
     figures.update({f"{k}_us_per_element": 1e6 * t / n_el for k, t in parts.items()})
     return figures
@@ -247,8 +275,9 @@ def main() -> None:
     rows = [run(int(n), args.increments, args.repeats) for n in args.elements.split(",")]
     for r in rows:
         print(f"{r['n_elements']:7d} elements: {r['us_per_element_cycle']:.3f} µs/element-cycle "
-              f"({1e3 * r['s_per_increment']:.2f} ms/increment, {r['slave_nodes_in_contact']} "
-              f"slaves in contact) | material {r['material_us_per_element']:.3f}, body rest "
+              f"({1e3 * r['s_per_increment']:.2f} ms/increment, {r['slave_nodes_in_contact']} of "
+              f"{r['slave_nodes']} slaves in contact after {r['settle_increments']} settling "
+              f"increments) | material {r['material_us_per_element']:.3f}, body rest "
               f"{r['body_rest_us_per_element']:.3f} (kinematics "
               f"{r['body_kinematics_us_per_element']:.3f}, bulk viscosity "
               f"{r['body_bulk_viscosity_us_per_element']:.3f}, scatter "
