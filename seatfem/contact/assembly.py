@@ -52,10 +52,10 @@ class PairCollector:
         self.slave_force = np.zeros((k, 2))
         self._dofs, self._forces, self._blocks = [], [], []
 
-    def add(self, slaves: np.ndarray, nodes: np.ndarray, forces: np.ndarray, blocks, *,
+    def add(self, slaves: np.ndarray, nodes: np.ndarray | None, forces: np.ndarray, blocks, *,
             dofs: np.ndarray | None = None) -> None:
         """Pairs of slave indices ``slaves`` (p,), nodes (p, 3), forces (p, 6), blocks (p, 6, 6);
-        ``dofs`` (p, 6), the nodes' :func:`pair_dofs`, where the caller has them already."""
+        instead of the nodes, their :func:`pair_dofs` ``dofs`` (p, 6) where the caller has them."""
         self.slave_force[slaves] = forces[:, :2]
         self._dofs.append(pair_dofs(nodes) if dofs is None else dofs)
         self._forces.append(forces)

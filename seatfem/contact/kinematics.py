@@ -35,7 +35,6 @@ import numpy as np
 # (d, t) = B @ (x_s, x_1, x_2): d = x_s − x_1, t = x_2 − x_1
 _I2 = np.eye(2)
 _B = np.block([[_I2, -_I2, np.zeros((2, 2))], [np.zeros((2, 2)), -_I2, _I2]])  # (4, 6)
-_ROTATE = np.array([[1.0], [-1.0]])   # (a_y, a_x) * _ROTATE = (a_y, −a_x), a quarter turn, (2, 1)
 
 
 @dataclass(frozen=True)
@@ -83,31 +82,32 @@ def segment_pair(xs: np.ndarray, x1: np.ndarray, x2: np.ndarray, second: bool = 
     (the segment runs left to right, so the master body is above it and its outward normal
     points down: a point below it has a positive gap).
     """
-    # component-major (2, p) inside, so that numpy's inner loops run over the pairs; the
-    # (p, 2) and (p, 6) results are transposed views
-    s_, a_, b_ = (np.asarray(v, dtype=float).T for v in (xs, x1, x2))
-    p = s_.shape[1]
-    tc, dc = b_ - a_, s_ - a_                      # t, d: (2, p)
-    tt, dt = tc * tc, dc * tc
-    L2 = tt[0] + tt[1]
+    # one component at a time, (p,) arrays, so that every numpy call is a plain loop over the
+    # pairs; the (p, 2) and (p, 6) results are transposed views of component-major blocks
+    s_, a_, b_ = (np.asarray(v, dtype=float).T for v in (xs, x1, x2))    # (2, p) each
+    tc, dc = b_ - a_, s_ - a_                                             # t, d
+    (tx, ty), (dx, dy) = tc, dc
+    L2 = tx * tx + ty * ty
     L = np.sqrt(L2)
-    thc = tc / L
-    nc = thc[::-1] * _ROTATE                       # (t̂_y, −t̂_x)
-    xi = (dt[0] + dt[1]) / L2
-    dn = dc * nc
-    g = dn[0] + dn[1]
-    wc = dc - 2.0 * xi * tc                        # d − 2ξt = g n − ξ t
-    # the gradients of gap, ξ and L in (d, t), (4, 3, p), mapped to q together → (6, 3, p)
-    grad = np.empty((4, 3, p))
-    grad[:2, 0] = nc
-    np.multiply(-xi, nc, out=grad[2:, 0])
-    np.divide(tc, L2, out=grad[:2, 1])
-    np.divide(wc, L2, out=grad[2:, 1])
+    p = L.size
+    grad = np.empty((4, 3, p))    # ∂(gap, ξ, L)/∂(d_x, d_y, t_x, t_y), filled in place
+    thx, thy = np.divide(tx, L, out=grad[2, 2]), np.divide(ty, L, out=grad[3, 2])   # t̂
+    grad[0, 0] = thy                                                       # n = (t̂_y, −t̂_x)
+    nx, ny = grad[0, 0], np.negative(thx, out=grad[1, 0])
+    xi = (dx * tx + dy * ty) / L2
+    g = dx * nx + dy * ny
+    two_xi, minus_xi = 2.0 * xi, -xi
+    wc = np.empty((2, p))                                                 # w = d − 2ξt = g n − ξ t
+    np.subtract(dx, two_xi * tx, out=wc[0])
+    np.subtract(dy, two_xi * ty, out=wc[1])
+    np.multiply(minus_xi, nx, out=grad[2, 0])
+    np.multiply(minus_xi, ny, out=grad[3, 0])
+    for row, component in enumerate((tx, ty, wc[0], wc[1])):
+        np.divide(component, L2, out=grad[row, 1])
     grad[:2, 2] = 0.0
-    grad[2:, 2] = thc
-    in_q = (_B.T @ grad.reshape(4, 3 * p)).reshape(6, 3, p)
+    in_q = (_B.T @ grad.reshape(4, 3 * p)).reshape(6, 3, p)               # ∇_q = Bᵀ ∇_(d,t)
     d_gap, d_xi, d_len = in_q[:, 0].T, in_q[:, 1].T, in_q[:, 2].T
-    t, d, th, n, w = tc.T, dc.T, thc.T, nc.T, wc.T
+    t, d, th, n, w = tc.T, dc.T, grad[2:, 2].T, grad[:2, 0].T, wc.T
     if not second:
         return PairKinematics(g, xi, L, n, th, d_gap, d_xi, d_len)
     eye = np.broadcast_to(_I2, (p, 2, 2))

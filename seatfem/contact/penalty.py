@@ -149,6 +149,8 @@ class PenaltyContact:
         self._xi_high = np.where(self.surface.next < 0, 1.0 + self.end_extension, 1.0)
         self._damped = bool(np.any(self.c_normal > 0.0))
         self._deep_gap = -0.5 * self.element_size        # a gap below this warns
+        self._slave_dofs = pair_dofs(self.slave_nodes[:, None])           # (k, 2)
+        self._segment_dofs = pair_dofs(self.master_edges)                 # (m, 4)
         self.warn_penetration = bool(warn_penetration)
         if slip_tangent not in ("consistent", "secant", "reversed"):
             raise InputError(f"slip_tangent = {slip_tangent!r} is not allowed: must be "
@@ -212,18 +214,18 @@ class PenaltyContact:
         # it entered, and its stick point starts there (friction acts in the first contact step)
         out = PairCollector(self.slave_nodes.size, state, inside=inside, gap=line_gap,
                             segment=seg, xi=xi_raw)
-        self._segment_pairs(x, dt, state, np.flatnonzero(inside & (line_gap < 0.0)), seg, out,
+        self._segment_pairs(x, dt, state, (inside & (line_gap < 0.0)).nonzero()[0], seg, out,
                             with_tangent)
         beyond = near & ~inside                          # the nearest point is a segment end
-        if beyond.any():
+        if np.count_nonzero(beyond):
             at_start = beyond & (xi_raw < low)
             neighbour = np.where(at_start, self.surface.previous[seg], self.surface.next[seg])
-            v = np.flatnonzero(beyond & (neighbour >= 0))   # open chain ends: no contact
+            v = (beyond & (neighbour >= 0)).nonzero()[0]   # open chain ends: no contact
             if v.size:
                 self._vertex_pairs(x, dt, state, v, seg[v], at_start[v], neighbour[v], out,
                                    with_tangent)
         t_new, n_new = state.time + dt, state.increment + 1
-        if self.warn_penetration and (out.gap < self._deep_gap).any():
+        if self.warn_penetration and np.count_nonzero(out.gap < self._deep_gap):
             warn_deep_penetration(out.gap, self.element_size, self.slave_nodes, self._warned,
                                   t_new if time is None else time, n_new if step is None else step)
         length, arc, _ = self.surface.arc_length(x)
@@ -252,7 +254,7 @@ class PenaltyContact:
             k_eff = k_eff + np.where(known, self.c_normal[j] / dt, 0.0)
         fn = self.k_normal[j] * (-gap) + damping_force
         pulling = fn < 0.0                               # damping may not pull the surfaces
-        if not pulling.any():
+        if not np.count_nonzero(pulling):
             return fn, k_eff, damping_force
         return np.where(pulling, 0.0, fn), np.where(pulling, 0.0, k_eff), \
             np.where(pulling, 0.0, damping_force)
@@ -261,8 +263,8 @@ class PenaltyContact:
         """Pairs ``j`` that touch inside a segment: normal force and friction."""
         if not j.size:
             return
-        nodes = np.column_stack([self.slave_nodes[j], self.master_edges[seg[j]]])   # (p, 3)
-        dofs = pair_dofs(nodes)                                                   # (p, 6)
+        dofs = np.empty((j.size, 6), dtype=np.int64)     # of (x_s, x_1, x_2), see pair_dofs
+        dofs[:, :2], dofs[:, 2:] = self._slave_dofs[j], self._segment_dofs[seg[j]]
         at = x.reshape(-1)[dofs.T]               # (6, p): the pairs' coordinates, component-major
         kin = segment_pair(at[0:2].T, at[2:4].T, at[4:6].T, with_tangent)
         out.gap[j] = kin.gap
@@ -274,7 +276,7 @@ class PenaltyContact:
         out.normal[j], out.tangential[j] = fn, result.tangential_force
         out.segment[j], out.stick_xi[j] = seg[j], result.stick_xi
         out.status[j] = np.where(result.slipping, _SLIP, _STICK)
-        if result.slipping.any():                        # in stick both increments are 0
+        if np.count_nonzero(result.slipping):            # in stick both increments are 0
             out.slip[j] += result.slip_increment
             out.dissipation[j] += np.abs(result.tangential_force) * result.slip_increment
         if self._damped:                                 # without damping its work stays 0
@@ -282,7 +284,7 @@ class PenaltyContact:
             out.damping_work[j] += damping_force * closing
         blocks = (pair_tangent(kin, fn, k_eff, result, self.k_tangent[j], self.friction,
                                self._secant_pairs(state, j, result)) if with_tangent else None)
-        out.add(j, nodes, f6, blocks, dofs=dofs)
+        out.add(j, None, f6, blocks, dofs=dofs)
 
     def _vertex_pairs(self, x, dt, state, v, seg, at_start, neighbour, out, with_tangent):
         """Point-to-point pairs at vertices; frictionless, the stick point is carried along."""

@@ -39,6 +39,7 @@ class SegmentSearch:
         self.search_distance = float(search_distance)
         self.reuse_distance = float(reuse_distance)
         self.tracked = np.unique(np.concatenate([self.slave_nodes, self.edges.ravel()]))
+        self._tracked_dofs = 2 * self.tracked[None, :] + np.arange(2)[:, None]   # (2, n_tracked)
         self._x_at_search: np.ndarray | None = None
         self._candidates: np.ndarray | None = None
         self._table: CandidateTable | None = None
@@ -49,13 +50,13 @@ class SegmentSearch:
 
         Unused entries hold ``m`` (one past the last segment). ``x`` is ``(n_points, 2)``.
         """
-        xt = x[self.tracked]
+        xt = np.ascontiguousarray(x).reshape(-1)[self._tracked_dofs]      # (2, n_tracked)
         if self._x_at_search is not None:
-            moved = xt - self._x_at_search
-            if np.einsum("ij,ij->i", moved, moved).max(initial=0.0) <= self.reuse_distance ** 2:
+            mx, my = xt[0] - self._x_at_search[0], xt[1] - self._x_at_search[1]
+            if (mx * mx + my * my <= self.reuse_distance ** 2).all():
                 return self._candidates
         self._candidates = self._search(x)
-        self._x_at_search = xt.copy()
+        self._x_at_search = xt
         self.n_searches += 1
         return self._candidates
 
@@ -123,10 +124,10 @@ class CandidateTable:
     """The candidate segments of each slave node, laid out so that one call gathers once.
 
     Built once per search (it depends on the candidates only): the positions in ``x.ravel()``
-    of every candidate's two ends and of the slave nodes, ``(2, c, k)`` — component, candidate
-    slot, slave node — so that numpy's inner loops run over the k slave nodes. An empty slot
-    (``m`` in ``candidates``) points at segment 0 and is pushed to an infinite distance, so it
-    never wins.
+    of the slave node and of both ends of every candidate, ``(6, c, k)`` — rows
+    ``(x_s, y_s, x_1, y_1, x_2, y_2)``, candidate slot, slave node — so that every operation
+    of :meth:`closest` runs on whole contiguous blocks. An empty slot (``m`` in ``candidates``)
+    points at segment 0 and is pushed to an infinite distance, so it never wins.
 
     Parameters
     ----------
@@ -139,33 +140,31 @@ class CandidateTable:
         slots = candidates.T                                              # (c, k)
         valid = slots < m
         ends = edges[np.where(valid, slots, 0)]                           # (c, k, 2)
-        component = np.arange(2)[:, None, None]
-        self._first = 2 * ends[None, :, :, 0] + component                  # (2, c, k)
-        self._second = 2 * ends[None, :, :, 1] + component
-        self._slave = 2 * np.asarray(slave_nodes, dtype=np.int64)[None, None, :] + component
+        slave = np.broadcast_to(np.asarray(slave_nodes, dtype=np.int64), slots.shape)
+        nodes = np.stack([slave, slave, ends[..., 0], ends[..., 0], ends[..., 1], ends[..., 1]])
+        self._dofs = 2 * nodes + np.array([0, 1, 0, 1, 0, 1])[:, None, None]  # (6, c, k)
         self._empty = np.where(valid, 0.0, np.inf)                        # (c, k)
         self._column = np.arange(slots.shape[1])
         self._flat_slots = slots.ravel()
 
     def closest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(segment, xi, distance, normal_gap)`` of :func:`closest_segment`, each ``(k,)``."""
-        flat = np.ascontiguousarray(x).reshape(-1)
-        a = flat[self._first]
-        d = flat[self._slave] - a                                         # x_s − x_1, (2, c, k)
-        t = flat[self._second] - a                                        # x_2 − x_1
-        with np.errstate(invalid="ignore"):
+        at = np.ascontiguousarray(x).reshape(-1)[self._dofs]              # (6, c, k)
+        d = at[0:2] - at[2:4]                                             # x_s − x_1, (2, c, k)
+        t = at[4:6] - at[2:4]                                             # x_2 − x_1
+        with np.errstate(invalid="ignore", divide="ignore"):
             tt, dt = t * t, d * t
             inv_L2 = 1.0 / (tt[0] + tt[1])                                # (c, k)
             xi = (dt[0] + dt[1]) * inv_L2
-            r = d - np.minimum(np.maximum(xi, 0.0), 1.0) * t
-            rr = r * r
-            dist2 = np.fmin(rr[0] + rr[1] + self._empty, np.inf)          # NaN → inf
-        best = dist2.argmin(axis=0) * self._column.size + self._column   # flat (c, k) index
-        distance = np.sqrt(dist2.ravel()[best])
-        segment = np.where(np.isfinite(distance), self._flat_slots[best], 0)
-        inv_best = inv_L2.ravel()[best]
-        length = np.sqrt(1.0 / np.where(inv_best > 0, inv_best, np.inf))
-        d_best, t_best = d.reshape(2, -1)[:, best], t.reshape(2, -1)[:, best]
-        with np.errstate(invalid="ignore", divide="ignore"):
-            gap = (d_best[0] * t_best[1] - d_best[1] * t_best[0]) / length
+            foot = xi.clip(0.0, 1.0)
+            rx, ry = d[0] - foot * t[0], d[1] - foot * t[1]
+            dist2 = np.fmin(rx * rx + ry * ry + self._empty, np.inf)      # NaN → inf
+            best = dist2.argmin(axis=0) * self._column.size + self._column   # into (c, k).ravel()
+            distance = np.sqrt(dist2.ravel()[best])
+            segment = np.where(np.isfinite(distance), self._flat_slots[best], 0)
+            inv_best = inv_L2.ravel()[best]
+            length = np.sqrt(1.0 / np.where(inv_best > 0, inv_best, np.inf))
+            dx, dy = d[0].ravel()[best], d[1].ravel()[best]
+            tx, ty = t[0].ravel()[best], t[1].ravel()[best]
+            gap = (dx * ty - dy * tx) / length
         return segment, xi.ravel()[best], distance, gap

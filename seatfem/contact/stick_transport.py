@@ -41,7 +41,7 @@ def carried_stick_points(surface: MasterSurface, state: ContactState, j: np.ndar
     old = state.segment[j]
     stick = np.where(old < 0, xi, state.stick_xi[j])
     moved = (old >= 0) & (old != seg)
-    if not np.any(moved):
+    if not np.count_nonzero(moved):
         return stick
     lengths, arc = state.master_length, state.master_arc
     m_idx, o, new = np.flatnonzero(moved), old[moved], seg[moved]
