@@ -19,21 +19,34 @@ import numpy as np
 
 
 def volumetric_rate(Fd: np.ndarray, F2: np.ndarray, J: np.ndarray) -> np.ndarray:
-    """``ε̇_vol (n_qp, n_el)`` in 1/s from ``Ḟ``, ``F (2, 2, n_qp, n_el)`` and ``J (n_qp, n_el)``."""
-    rate = Fd[0, 0] * F2[1, 1]
-    rate -= Fd[0, 1] * F2[1, 0]
-    rate -= Fd[1, 0] * F2[0, 1]
-    rate += Fd[1, 1] * F2[0, 0]
+    """``ε̇_vol (n_qp, n_el)`` in 1/s from ``Ḟ``, ``F (2, 2, n_qp, n_el)`` and ``J (n_qp, n_el)``.
+
+    The four products ``Ḟ_iJ F_(1−i)(1−J)`` come from one operation: flattened, the components
+    of ``F`` in reverse order are ``(F₂₂, F₂₁, F₁₂, F₁₁)``."""
+    products = _flat(Fd) * _flat(F2)[::-1]
+    rate = np.subtract(products[0], products[1])
+    rate -= products[2]
+    rate += products[3]
     rate /= J
     return rate
 
 
 def add_pressure_stress(stress_volume: np.ndarray, pdV: np.ndarray, F2: np.ndarray) -> None:
-    """Add ``p dV cof F`` into ``stress_volume (2, 2, n_qp, n_el)``; ``pdV (n_qp, n_el)`` in N·m."""
-    stress_volume[0, 0] += pdV * F2[1, 1]
-    stress_volume[0, 1] -= pdV * F2[1, 0]
-    stress_volume[1, 0] -= pdV * F2[0, 1]
-    stress_volume[1, 1] += pdV * F2[0, 0]
+    """Add ``p dV cof F`` into ``stress_volume (2, 2, n_qp, n_el)``; ``pdV (n_qp, n_el)`` in N·m.
+
+    Flattened to ``(xx, xy, yx, yy)``, the diagonal ``[::3]`` takes ``(F₂₂, F₁₁)`` and the
+    off-diagonal ``[1:3]`` minus ``(F₂₁, F₁₂)``: two operations each."""
+    flat, F = _flat(stress_volume), _flat(F2)
+    flat[::3] += pdV * F[3::-3]
+    flat[1:3] -= pdV * F[2:0:-1]
+
+
+def _flat(a: np.ndarray) -> np.ndarray:
+    """``(2, 2, ...)`` as ``(4, ...)`` in the order xx, xy, yx, yy: a view of ``a`` (an error,
+    not a silent copy, when its strides do not allow one, since results are written into it)."""
+    view = a.view()
+    view.shape = (4,) + a.shape[2:]
+    return view
 
 
 def damping_matrices(gradients: np.ndarray, F2: np.ndarray, J: np.ndarray,
