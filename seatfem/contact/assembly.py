@@ -5,9 +5,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from seatfem.contact.state import OPEN, ContactState
-
-_OPEN = int(OPEN)
+from seatfem.contact.state import ContactState
 
 
 def pair_dofs(nodes: np.ndarray) -> np.ndarray:
@@ -48,7 +46,7 @@ class PairCollector:
         self.normal, self.tangential = np.zeros(k), np.zeros(k)
         self.slip, self.dissipation = state.slip.copy(), state.dissipation.copy()
         self.damping_work = state.damping_work.copy()
-        self.status = np.full(k, _OPEN, dtype=np.int8)
+        self.status = np.zeros(k, dtype=np.int8)         # all ContactStatus.OPEN (= 0)
         self.slave_force = np.zeros((k, 2))
         self._dofs, self._forces, self._blocks = [], [], []
 

@@ -31,7 +31,7 @@ from dataclasses import replace
 import numpy as np
 import scipy.sparse as sp
 
-from seatfem.contact.assembly import PairCollector, pair_dofs, scatter_forces, scatter_matrix
+from seatfem.contact.assembly import PairCollector, scatter_forces, scatter_matrix
 from seatfem.contact.friction import pair_forces, pair_tangent, return_mapping, reversed_slip
 from seatfem.contact.kinematics import segment_pair, unit_normals, vertex_pair
 from seatfem.contact.parameters import positive_per_node
@@ -149,8 +149,6 @@ class PenaltyContact:
         self._xi_high = np.where(self.surface.next < 0, 1.0 + self.end_extension, 1.0)
         self._damped = bool(np.any(self.c_normal > 0.0))
         self._deep_gap = -0.5 * self.element_size        # a gap below this warns
-        self._slave_dofs = pair_dofs(self.slave_nodes[:, None])           # (k, 2)
-        self._segment_dofs = pair_dofs(self.master_edges)                 # (m, 4)
         self.warn_penetration = bool(warn_penetration)
         if slip_tangent not in ("consistent", "secant", "reversed"):
             raise InputError(f"slip_tangent = {slip_tangent!r} is not allowed: must be "
@@ -206,7 +204,7 @@ class PenaltyContact:
     # -- the work -------------------------------------------------------------------------------
     def _evaluate(self, x, dt, state, with_tangent, time=None, step=None):
         x = np.ascontiguousarray(x, dtype=float)
-        seg, xi_raw, distance, line_gap = self.search.closest(x)
+        seg, xi_raw, distance, line_gap, dofs = self.search.closest(x)
         near = distance <= self.search_distance
         low, high = self._xi_low[seg], self._xi_high[seg]
         inside = near & (xi_raw >= low) & (xi_raw <= high)
@@ -214,8 +212,8 @@ class PenaltyContact:
         # it entered, and its stick point starts there (friction acts in the first contact step)
         out = PairCollector(self.slave_nodes.size, state, inside=inside, gap=line_gap,
                             segment=seg, xi=xi_raw)
-        self._segment_pairs(x, dt, state, (inside & (line_gap < 0.0)).nonzero()[0], seg, out,
-                            with_tangent)
+        self._segment_pairs(x, dt, state, (inside & (line_gap < 0.0)).nonzero()[0], seg, dofs,
+                            out, with_tangent)
         beyond = near & ~inside                          # the nearest point is a segment end
         if np.count_nonzero(beyond):
             at_start = beyond & (xi_raw < low)
@@ -244,7 +242,7 @@ class PenaltyContact:
         (zero for a new contact or ``dt = 0``). Returns F_N, the effective stiffness (N/m) and
         the damping force (N), all ``(p,)``.
         """
-        k_eff = self.k_normal[j]
+        k_normal = k_eff = self.k_normal[j]
         damping_force = np.zeros(j.size)
         if dt > 0.0 and self._damped:
             previous = state.gap[j]
@@ -252,37 +250,41 @@ class PenaltyContact:
             rate = np.where(known, (gap - np.where(known, previous, 0.0)) / dt, 0.0)
             damping_force = -self.c_normal[j] * rate
             k_eff = k_eff + np.where(known, self.c_normal[j] / dt, 0.0)
-        fn = self.k_normal[j] * (-gap) + damping_force
+        fn = k_normal * (-gap) + damping_force
         pulling = fn < 0.0                               # damping may not pull the surfaces
         if not np.count_nonzero(pulling):
             return fn, k_eff, damping_force
         return np.where(pulling, 0.0, fn), np.where(pulling, 0.0, k_eff), \
             np.where(pulling, 0.0, damping_force)
 
-    def _segment_pairs(self, x, dt, state, j, seg, out, with_tangent):
-        """Pairs ``j`` that touch inside a segment: normal force and friction."""
+    def _segment_pairs(self, x, dt, state, j, seg, dofs, out, with_tangent):
+        """Pairs ``j`` that touch inside a segment: normal force and friction.
+
+        ``seg`` (k,) are the nearest segments and ``dofs`` (k, 6) the dofs of (x_s, x_1, x_2).
+        """
         if not j.size:
             return
-        dofs = np.empty((j.size, 6), dtype=np.int64)     # of (x_s, x_1, x_2), see pair_dofs
-        dofs[:, :2], dofs[:, 2:] = self._slave_dofs[j], self._segment_dofs[seg[j]]
+        dofs, seg = dofs[j], seg[j]
         at = x.reshape(-1)[dofs.T]               # (6, p): the pairs' coordinates, component-major
         kin = segment_pair(at[0:2].T, at[2:4].T, at[4:6].T, with_tangent)
         out.gap[j] = kin.gap
         fn, k_eff, damping_force = self._normal_force(j, kin.gap, dt, state)
-        stick_xi = carried_stick_points(self.surface, state, j, seg[j], kin.xi)
-        result = return_mapping(fn, kin.xi, stick_xi, kin.length, self.k_tangent[j],
-                                self.friction, fresh=state.segment[j] < 0)
-        f6 = pair_forces(kin, fn, result, self.k_tangent[j])
+        stick_xi = carried_stick_points(self.surface, state, j, seg, kin.xi)
+        k_tangent = self.k_tangent[j]
+        result = return_mapping(fn, kin.xi, stick_xi, kin.length, k_tangent, self.friction,
+                                fresh=state.segment[j] < 0)
+        f6 = pair_forces(kin, fn, result, k_tangent)
         out.normal[j], out.tangential[j] = fn, result.tangential_force
-        out.segment[j], out.stick_xi[j] = seg[j], result.stick_xi
-        out.status[j] = np.where(result.slipping, _SLIP, _STICK)
+        out.segment[j], out.stick_xi[j] = seg, result.stick_xi
+        out.status[j] = _STICK
         if np.count_nonzero(result.slipping):            # in stick both increments are 0
+            out.status[j[result.slipping]] = _SLIP
             out.slip[j] += result.slip_increment
             out.dissipation[j] += np.abs(result.tangential_force) * result.slip_increment
         if self._damped:                                 # without damping its work stays 0
             closing = np.where(np.isfinite(state.gap[j]), state.gap[j] - kin.gap, 0.0)
             out.damping_work[j] += damping_force * closing
-        blocks = (pair_tangent(kin, fn, k_eff, result, self.k_tangent[j], self.friction,
+        blocks = (pair_tangent(kin, fn, k_eff, result, k_tangent, self.friction,
                                self._secant_pairs(state, j, result)) if with_tangent else None)
         out.add(j, None, f6, blocks, dofs=dofs)
 

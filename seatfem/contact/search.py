@@ -60,13 +60,19 @@ class SegmentSearch:
         self.n_searches += 1
         return self._candidates
 
-    def closest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """:func:`closest_segment` over the current candidates, ``(segment, xi, distance,
-        normal_gap)`` each ``(k,)``; the gather layout is kept until the next search."""
+    def closest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                              np.ndarray]:
+        """:func:`closest_segment` over the current candidates, and the pair dofs.
+
+        Returns ``(segment, xi, distance, normal_gap)``, each ``(k,)``, and ``dofs`` ``(k, 6)``,
+        the dofs ``2·node + component`` of each slave node and of the two ends of its nearest
+        segment, ordered ``(x_s, x_1, x_2)``. The gather layout is kept until the next search.
+        """
         candidates = self.candidates(x)
         if self._table is None or self._table.candidates is not candidates:
             self._table = CandidateTable(self.edges, self.slave_nodes, candidates)
-        return self._table.closest(x)
+        segment, xi, distance, gap = self._table.closest(x)
+        return segment, xi, distance, gap, self._table.pair_dofs[self._table.best]
 
     def _search(self, x: np.ndarray) -> np.ndarray:
         a, b = x[self.edges[:, 0]], x[self.edges[:, 1]]
@@ -143,6 +149,8 @@ class CandidateTable:
         slave = np.broadcast_to(np.asarray(slave_nodes, dtype=np.int64), slots.shape)
         nodes = np.stack([slave, slave, ends[..., 0], ends[..., 0], ends[..., 1], ends[..., 1]])
         self._dofs = 2 * nodes + np.array([0, 1, 0, 1, 0, 1])[:, None, None]  # (6, c, k)
+        self.pair_dofs = self._dofs.reshape(6, -1).T.copy()   # (c·k, 6): the dofs of each entry
+        self.best = np.zeros(slots.shape[1], dtype=np.int64)  # entry that won the last call, (k,)
         self._empty = np.where(valid, 0.0, np.inf)                        # (c, k)
         self._column = np.arange(slots.shape[1])
         self._flat_slots = slots.ravel()
@@ -159,11 +167,10 @@ class CandidateTable:
             foot = xi.clip(0.0, 1.0)
             rx, ry = d[0] - foot * t[0], d[1] - foot * t[1]
             dist2 = np.fmin(rx * rx + ry * ry + self._empty, np.inf)      # NaN → inf
-            best = dist2.argmin(axis=0) * self._column.size + self._column   # into (c, k).ravel()
+            self.best = best = dist2.argmin(axis=0) * self._column.size + self._column  # (c·k)
             distance = np.sqrt(dist2.ravel()[best])
             segment = np.where(np.isfinite(distance), self._flat_slots[best], 0)
-            inv_best = inv_L2.ravel()[best]
-            length = np.sqrt(1.0 / np.where(inv_best > 0, inv_best, np.inf))
+            length = np.sqrt(1.0 / inv_L2.ravel()[best])
             dx, dy = d[0].ravel()[best], d[1].ravel()[best]
             tx, ty = t[0].ravel()[best], t[1].ravel()[best]
             gap = (dx * ty - dy * tx) / length

@@ -71,6 +71,7 @@ class MasterSurface:
         self._chain_head = self.start[:-1][self.chain[self.order]]
         self._rank = np.empty(m, dtype=np.int64)
         self._rank[self.order] = np.arange(m)
+        self._chain_start, self._chain_end = self.start[:-1].copy(), self.start[1:].copy()
 
     @property
     def n_chains(self) -> int:
@@ -101,7 +102,7 @@ class MasterSurface:
         cumulative[0] = 0.0
         np.cumsum(length[self.order], out=cumulative[1:])
         s_start = (cumulative[:-1] - cumulative[self._chain_head])[self._rank]
-        perimeter = cumulative[self.start[1:]] - cumulative[self.start[:-1]]
+        perimeter = cumulative[self._chain_end] - cumulative[self._chain_start]
         return length, s_start, perimeter
 
 
