@@ -59,6 +59,11 @@ class DofMap:
         self.n_dof = self.n_node_dofs + 3 * len(rigid_nodes)
         # flat nodal dof (2*node + c) of each independent q entry
         self._flat = (2 * self.free_nodes[:, None] + np.arange(2)).ravel()
+        # the same entries as a slice when the free nodes are consecutive (no rigid or inactive
+        # node among them): a plain copy instead of an indexed one
+        first = int(self._flat[0]) if self._flat.size else 0
+        consecutive = np.array_equal(self._flat, np.arange(first, first + self._flat.size))
+        self._free = slice(first, first + self._flat.size) if consecutive else self._flat
         self._dof_of_flat = np.full(2 * n_points, -1, dtype=np.int64)
         self._dof_of_flat[self._flat] = np.arange(self.n_node_dofs)
         self._is_rigid = is_rigid
@@ -99,7 +104,7 @@ class DofMap:
     def nodal(self, q: np.ndarray) -> np.ndarray:
         """Nodal displacements u(q), shape (n_points, 2); zero on inactive nodes."""
         u = np.zeros((self.n_points, 2))
-        u.reshape(-1)[self._flat] = q[: self.n_node_dofs]
+        u.reshape(-1)[self._free] = q[: self.n_node_dofs]
         for r, (nodes, _, k) in enumerate(self._rigid):
             u[nodes] = q[k: k + 2] + self._rotated_offsets(r, q[k + 2])[0]
         return u
@@ -107,7 +112,7 @@ class DofMap:
     def nodal_velocity(self, q: np.ndarray, qdot: np.ndarray) -> np.ndarray:
         """Nodal velocities v = G(q) q̇, shape (n_points, 2): ``v_j = v_r + θ̇ e_z × R d_j``."""
         v = np.zeros((self.n_points, 2))
-        v.reshape(-1)[self._flat] = qdot[: self.n_node_dofs]
+        v.reshape(-1)[self._free] = qdot[: self.n_node_dofs]
         for r, (nodes, _, k) in enumerate(self._rigid):
             rd = self._rotated_offsets(r, q[k + 2])[1]
             normal = np.empty_like(rd)                       # e_z × R d_j = (−(Rd)_y, (Rd)_x)
@@ -119,7 +124,7 @@ class DofMap:
     def reduce(self, f: np.ndarray, q: np.ndarray) -> np.ndarray:
         """Generalised force Gᵀ f from nodal forces f of shape (n_points, 2); returns (n_dof,)."""
         out = np.empty(self.n_dof)
-        out[: self.n_node_dofs] = f.reshape(-1)[self._flat]
+        out[: self.n_node_dofs] = f.reshape(-1)[self._free]
         for r, (nodes, _, k) in enumerate(self._rigid):
             rd = self._rotated_offsets(r, q[k + 2])[1]
             fj = f[nodes]
