@@ -47,19 +47,26 @@ class Polynomial(Hyperelastic):
     def bulk_modulus(self) -> float:
         return 2.0 * self._kappa[0]
 
-    def _volumetric(self, J):
-        """``(U, J U', J (U' + J U''))`` of the volumetric energy U(J)."""
+    def _volumetric(self, J, tangent: bool = True):
+        """``(U, J U', J (U' + J U''))`` of the volumetric energy U(J); without ``tangent``
+        only ``J U'`` (the others None)."""
         k1, k2 = self._kappa
         x = J - 1.0
         x2 = x * x
-        U, dU, d2U = k1 * x2, 2.0 * k1 * x, 2.0 * k1
+        dU = 2.0 * k1 * x
         if k2:
-            U, dU, d2U = U + k2 * x2 * x2, dU + 4.0 * k2 * x2 * x, d2U + 12.0 * k2 * x2
+            dU = dU + 4.0 * k2 * x2 * x
+        if not tangent:
+            return None, J * dU, None
+        U, d2U = k1 * x2, 2.0 * k1
+        if k2:
+            U, d2U = U + k2 * x2 * x2, d2U + 12.0 * k2 * x2
         return U, J * dU, J * (dU + J * d2U)
 
     def _invariants(self, lam, log_J):
         scale = np.exp((-2.0 / 3.0) * log_J)
-        bb = tuple(scale * x * x for x in lam)
+        # β̄_a = J^(−2/3) λ_a²; λ₃ = 1 of plane strain is the float 1.0, so β̄₃ is the scale
+        bb = tuple(scale if isinstance(x, float) and x == 1.0 else scale * x * x for x in lam)
         I1 = bb[0] + bb[1] + bb[2]
         I2 = bb[0] * bb[1] + bb[1] * bb[2] + bb[0] * bb[2]
         return scale, bb, I1, I2
@@ -70,10 +77,11 @@ class Polynomial(Hyperelastic):
         W1 = self.C10 + 2.0 * self.C20 * x + self.C11 * y
         W2 = self.C01 + self.C11 * x + 2.0 * self.C02 * y
         c = 2.0 * (W1 + I1 * W2)
-        _, pJ, dpJ = self._volumetric(J)
-        mean = (2.0 / 3.0) * (W1 * I1 + 2.0 * W2 * I2) - pJ
-        tau = tuple(c * b - 2.0 * W2 * b * b - mean for b in bb)
-        theta = tuple(scale * (c - 2.0 * W2 * (bb[a] + bb[b])) for a, b in pairs)
+        _, pJ, dpJ = self._volumetric(J, tangent=bool(tangent))
+        W2_twice = 2.0 * W2
+        mean = (2.0 / 3.0) * (W1 * I1 + W2_twice * I2) - pJ
+        tau = tuple(c * b - W2_twice * b * b - mean for b in bb)
+        theta = tuple(scale * (c - W2_twice * (bb[a] + bb[b])) for a, b in pairs)
         dtau = None
         if tangent:
             dI1 = [2.0 * (b - I1 / 3.0) for b in bb]                        # ∂Ī₁/∂e_b
