@@ -85,25 +85,25 @@ def segment_pair(xs: np.ndarray, x1: np.ndarray, x2: np.ndarray, second: bool = 
     # one component at a time, (p,) arrays, so that every numpy call is a plain loop over the
     # pairs; the (p, 2) and (p, 6) results are transposed views of component-major blocks
     s_, a_, b_ = (np.asarray(v, dtype=float).T for v in (xs, x1, x2))    # (2, p) each
-    tc, dc = b_ - a_, s_ - a_                                             # t, d
+    p = s_.shape[1]
+    tw = np.empty((4, p))                                                 # rows t_x, t_y, w_x, w_y
+    tc, dc = np.subtract(b_, a_, out=tw[:2]), s_ - a_                     # t, d
     (tx, ty), (dx, dy) = tc, dc
     L2 = tx * tx + ty * ty
     L = np.sqrt(L2)
-    p = L.size
     grad = np.empty((4, 3, p))    # ∂(gap, ξ, L)/∂(d_x, d_y, t_x, t_y), filled in place
-    thx, thy = np.divide(tx, L, out=grad[2, 2]), np.divide(ty, L, out=grad[3, 2])   # t̂
+    thx, thy = np.divide(tc, L, out=grad[2:, 2])                          # t̂
     grad[0, 0] = thy                                                       # n = (t̂_y, −t̂_x)
     nx, ny = grad[0, 0], np.negative(thx, out=grad[1, 0])
     xi = (dx * tx + dy * ty) / L2
     g = dx * nx + dy * ny
     two_xi, minus_xi = 2.0 * xi, -xi
-    wc = np.empty((2, p))                                                 # w = d − 2ξt = g n − ξ t
+    wc = tw[2:]                                                           # w = d − 2ξt = g n − ξ t
     np.subtract(dx, two_xi * tx, out=wc[0])
     np.subtract(dy, two_xi * ty, out=wc[1])
     np.multiply(minus_xi, nx, out=grad[2, 0])
     np.multiply(minus_xi, ny, out=grad[3, 0])
-    for row, component in enumerate((tx, ty, wc[0], wc[1])):
-        np.divide(component, L2, out=grad[row, 1])
+    np.divide(tw, L2, out=grad[:, 1])                                     # (t, w)/L²
     grad[:2, 2] = 0.0
     in_q = (_B.T @ grad.reshape(4, 3 * p)).reshape(6, 3, p)               # ∇_q = Bᵀ ∇_(d,t)
     d_gap, d_xi, d_len = in_q[:, 0].T, in_q[:, 1].T, in_q[:, 2].T

@@ -130,8 +130,8 @@ class CandidateTable:
     """The candidate segments of each slave node, laid out so that one call gathers once.
 
     Built once per search (it depends on the candidates only): the positions in ``x.ravel()``
-    of the slave node and of both ends of every candidate, ``(6, c, k)`` — rows
-    ``(x_s, y_s, x_1, y_1, x_2, y_2)``, candidate slot, slave node — so that every operation
+    of the slave node and of both ends of every candidate, ``(8, c, k)`` — rows
+    ``(x_s, y_s, x_2, y_2, x_1, y_1, x_1, y_1)``, candidate slot, slave node — so that every operation
     of :meth:`closest` runs on whole contiguous blocks. An empty slot (``m`` in ``candidates``)
     points at segment 0 and is pushed to an infinite distance, so it never wins.
 
@@ -147,9 +147,12 @@ class CandidateTable:
         valid = slots < m
         ends = edges[np.where(valid, slots, 0)]                           # (c, k, 2)
         slave = np.broadcast_to(np.asarray(slave_nodes, dtype=np.int64), slots.shape)
-        nodes = np.stack([slave, slave, ends[..., 0], ends[..., 0], ends[..., 1], ends[..., 1]])
-        self._dofs = 2 * nodes + np.array([0, 1, 0, 1, 0, 1])[:, None, None]  # (6, c, k)
-        self.pair_dofs = self._dofs.reshape(6, -1).T.copy()   # (c·k, 6): the dofs of each entry
+        nodes = np.stack([slave, slave, ends[..., 1], ends[..., 1], ends[..., 0], ends[..., 0],
+                          ends[..., 0], ends[..., 0]])
+        # rows (x_s, y_s, x_2, y_2, x_1, y_1, x_1, y_1): one subtraction gives d and t
+        self._dofs = 2 * nodes + np.array([0, 1, 0, 1, 0, 1, 0, 1])[:, None, None]  # (8, c, k)
+        # the dofs of each entry in pair order (x_s, x_1, x_2), (c·k, 6)
+        self.pair_dofs = self._dofs[[0, 1, 4, 5, 2, 3]].reshape(6, -1).T.copy()
         self.best = np.zeros(slots.shape[1], dtype=np.int64)  # entry that won the last call, (k,)
         self._empty = np.where(valid, 0.0, np.inf)                        # (c, k)
         self._column = np.arange(slots.shape[1])
@@ -157,9 +160,9 @@ class CandidateTable:
 
     def closest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """``(segment, xi, distance, normal_gap)`` of :func:`closest_segment`, each ``(k,)``."""
-        at = np.ascontiguousarray(x).reshape(-1)[self._dofs]              # (6, c, k)
-        d = at[0:2] - at[2:4]                                             # x_s − x_1, (2, c, k)
-        t = at[4:6] - at[2:4]                                             # x_2 − x_1
+        at = np.ascontiguousarray(x).reshape(-1)[self._dofs]              # (8, c, k)
+        d_and_t = at[:4] - at[4:]
+        d, t = d_and_t[:2], d_and_t[2:]                       # x_s − x_1, x_2 − x_1: (2, c, k)
         with np.errstate(invalid="ignore", divide="ignore"):
             tt, dt = t * t, d * t
             inv_L2 = 1.0 / (tt[0] + tt[1])                                # (c, k)

@@ -72,6 +72,7 @@ class MasterSurface:
         self._rank = np.empty(m, dtype=np.int64)
         self._rank[self.order] = np.arange(m)
         self._chain_start, self._chain_end = self.start[:-1].copy(), self.start[1:].copy()
+        self._one_ordered_chain = self.n_chains == 1 and bool(np.all(self.order == np.arange(m)))
 
     @property
     def n_chains(self) -> int:
@@ -100,8 +101,12 @@ class MasterSurface:
         length = np.hypot(t[0], t[1])
         cumulative = np.empty(self.n_segments + 1)
         cumulative[0] = 0.0
-        np.cumsum(length[self.order], out=cumulative[1:])
-        s_start = (cumulative[:-1] - cumulative[self._chain_head])[self._rank]
+        if self._one_ordered_chain:           # a side set in chain order: s = Σ of the lengths
+            np.cumsum(length, out=cumulative[1:])
+            s_start = cumulative[:-1]
+        else:
+            np.cumsum(length[self.order], out=cumulative[1:])
+            s_start = (cumulative[:-1] - cumulative[self._chain_head])[self._rank]
         perimeter = cumulative[self._chain_end] - cumulative[self._chain_start]
         return length, s_start, perimeter
 
