@@ -34,6 +34,7 @@ import scipy.sparse as sp
 from seatfem.contact.assembly import PairCollector, scatter_forces, scatter_matrix
 from seatfem.contact.friction import pair_forces, pair_tangent, return_mapping, reversed_slip
 from seatfem.contact.kinematics import segment_pair, unit_normals, vertex_pair
+from seatfem.contact.normal import normal_force
 from seatfem.contact.parameters import positive_per_node
 from seatfem.contact.penetration import PenetrationWarning, warn_deep_penetration  # noqa: F401
 from seatfem.contact.search import SegmentSearch
@@ -236,26 +237,11 @@ class PenaltyContact:
         return f, scatter_matrix(self.n_points, out.stacked_dofs(), out.stacked_blocks()), trial
 
     def _normal_force(self, j, gap, dt, state):
-        """Normal force ``F_N = k_N(−g) − c ġ ≥ 0`` of touching pairs ``j`` and ``∂F_N/∂(−g)``.
-
-        The gap rate is the backward difference ``(g − g_prev)/dt`` from the previous call
-        (zero for a new contact or ``dt = 0``). Returns F_N, the effective stiffness (N/m) and
-        the damping force (N), all ``(p,)``.
-        """
-        k_normal = k_eff = self.k_normal[j]
-        damping_force = np.zeros(j.size)
-        if dt > 0.0 and self._damped:
-            previous = state.gap[j]
-            known = np.isfinite(previous)
-            rate = np.where(known, (gap - np.where(known, previous, 0.0)) / dt, 0.0)
-            damping_force = -self.c_normal[j] * rate
-            k_eff = k_eff + np.where(known, self.c_normal[j] / dt, 0.0)
-        fn = k_normal * (-gap) + damping_force
-        pulling = fn < 0.0                               # damping may not pull the surfaces
-        if not np.count_nonzero(pulling):
-            return fn, k_eff, damping_force
-        return np.where(pulling, 0.0, fn), np.where(pulling, 0.0, k_eff), \
-            np.where(pulling, 0.0, damping_force)
+        """:func:`~seatfem.contact.normal.normal_force` of touching pairs ``j`` (previous gaps
+        from ``state``): ``(F_N, ∂F_N/∂(−g), damping force)``, each ``(p,)``."""
+        if not self._damped:
+            return normal_force(self.k_normal[j], gap, dt)
+        return normal_force(self.k_normal[j], gap, dt, self.c_normal[j], state.gap[j])
 
     def _segment_pairs(self, x, dt, state, j, seg, dofs, out, with_tangent):
         """Pairs ``j`` that touch inside a segment: normal force and friction.

@@ -71,8 +71,8 @@ class SegmentSearch:
         candidates = self.candidates(x)
         if self._table is None or self._table.candidates is not candidates:
             self._table = CandidateTable(self.edges, self.slave_nodes, candidates)
-        segment, xi, distance, gap = self._table.closest(x)
-        return segment, xi, distance, gap, self._table.pair_dofs[self._table.best]
+        segment, xi, distance, gap, entry = self._table.nearest(x)
+        return segment, xi, distance, gap, self._table.pair_dofs[entry]
 
     def _search(self, x: np.ndarray) -> np.ndarray:
         a, b = x[self.edges[:, 0]], x[self.edges[:, 1]]
@@ -123,7 +123,7 @@ def closest_segment(x: np.ndarray, edges: np.ndarray, slave_nodes: np.ndarray,
     nearest point is a vertex); distance : (k,) m (``inf`` where no candidate); normal_gap :
     (k,) ``(x_s − x_1)·n`` on that segment's line (the gap where 0 ≤ ξ ≤ 1).
     """
-    return CandidateTable(edges, slave_nodes, candidates).closest(x)
+    return CandidateTable(edges, slave_nodes, candidates).nearest(x)[:4]
 
 
 class CandidateTable:
@@ -131,9 +131,11 @@ class CandidateTable:
 
     Built once per search (it depends on the candidates only): the positions in ``x.ravel()``
     of the slave node and of both ends of every candidate, ``(8, c, k)`` — rows
-    ``(x_s, y_s, x_2, y_2, x_1, y_1, x_1, y_1)``, candidate slot, slave node — so that every operation
-    of :meth:`closest` runs on whole contiguous blocks. An empty slot (``m`` in ``candidates``)
-    points at segment 0 and is pushed to an infinite distance, so it never wins.
+    ``(x_s, y_s, x_2, y_2, x_1, y_1, x_1, y_1)``, candidate slot, slave node — so that each
+    step of :meth:`nearest` is one numpy call on whole contiguous blocks (at ~100 slave nodes
+    the cost of a call is its count of numpy calls, not its arithmetic). An empty slot (``m``
+    in ``candidates``) points at segment 0 and is pushed to an infinite distance, so it never
+    wins.
 
     Parameters
     ----------
@@ -153,13 +155,15 @@ class CandidateTable:
         self._dofs = 2 * nodes + np.array([0, 1, 0, 1, 0, 1, 0, 1])[:, None, None]  # (8, c, k)
         # the dofs of each entry in pair order (x_s, x_1, x_2), (c·k, 6)
         self.pair_dofs = self._dofs[[0, 1, 4, 5, 2, 3]].reshape(6, -1).T.copy()
-        self.best = np.zeros(slots.shape[1], dtype=np.int64)  # entry that won the last call, (k,)
         self._empty = np.where(valid, 0.0, np.inf)                        # (c, k)
         self._column = np.arange(slots.shape[1])
         self._flat_slots = slots.ravel()
 
-    def closest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """``(segment, xi, distance, normal_gap)`` of :func:`closest_segment`, each ``(k,)``."""
+    def nearest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
+                                              np.ndarray]:
+        """``(segment, xi, distance, normal_gap)`` of :func:`closest_segment`, each ``(k,)``,
+        and the winning ``entry`` (k,), an index into the flattened ``(c, k)`` table (e.g. of
+        :attr:`pair_dofs`)."""
         at = np.ascontiguousarray(x).reshape(-1)[self._dofs]              # (8, c, k)
         d_and_t = at[:4] - at[4:]
         d, t = d_and_t[:2], d_and_t[2:]                       # x_s − x_1, x_2 − x_1: (2, c, k)
@@ -170,11 +174,11 @@ class CandidateTable:
             foot = xi.clip(0.0, 1.0)
             rx, ry = d[0] - foot * t[0], d[1] - foot * t[1]
             dist2 = np.fmin(rx * rx + ry * ry + self._empty, np.inf)      # NaN → inf
-            self.best = best = dist2.argmin(axis=0) * self._column.size + self._column  # (c·k)
+            best = dist2.argmin(axis=0) * self._column.size + self._column   # into (c·k,)
             distance = np.sqrt(dist2.ravel()[best])
             segment = np.where(np.isfinite(distance), self._flat_slots[best], 0)
             length = np.sqrt(1.0 / inv_L2.ravel()[best])
             dx, dy = d[0].ravel()[best], d[1].ravel()[best]
             tx, ty = t[0].ravel()[best], t[1].ravel()[best]
             gap = (dx * ty - dy * tx) / length
-        return segment, xi.ravel()[best], distance, gap
+        return segment, xi.ravel()[best], distance, gap, best
