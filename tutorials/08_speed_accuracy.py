@@ -1,11 +1,12 @@
 # # Tutorial 8 — Speed versus accuracy: choosing the model a scene needs
 #
-# **What you will learn.** Where the wall time of a seat run goes; what sets the explicit
-# stable step in the seat scene (the smallest muscle cells at the IT, and the contact penalty)
-# and how safe the element estimate of it is; how many implicit (HHT) increments a cycle buy
-# what accuracy; how the measured cost and error of every mesh and step form a *Pareto front*;
-# and what `seatfem.study.fidelity.choose_fidelity` picks at each frequency of the study, and
-# why.
+# **What you will learn.** Where the wall time of a seat run goes, on each of the three
+# cushions; what sets the explicit stable step in the seat scene (the smallest muscle cells at
+# the IT, and the contact penalty) and how safe the element estimate of it is; how many
+# implicit (HHT) increments a cycle buy what accuracy; how the measured cost and error of every
+# mesh and step form a *Pareto front*, cushion by cushion; and what
+# `seatfem.study.fidelity.choose_fidelity` picks for each cushion at each frequency of the
+# study, and why the foam and the elastic cushions need different settings.
 #
 # **What you should know already.** Tutorials 3 (the central-difference step and its stable
 # limit), 4 (Newmark/HHT, period error and numerical damping), 5 (the penalty and the step) and
@@ -23,30 +24,47 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 import scipy.linalg as sla
-from matplotlib.ticker import NullFormatter
+from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
 from seatfem.integrators.central_difference import CentralDifference
+from seatfem.scene import PaperScene
 from seatfem.study import build_seat_model
-from seatfem.study.fidelity import MESHES, choose_fidelity
+from seatfem.study.cases import STUDY_FREQUENCIES_HZ
+from seatfem.study.cushions import Cushion
+from seatfem.study.fidelity import choose_fidelity, table
+from seatfem.study.run_inputs import STUDY_CYCLES
 from seatfem.study.settle import settle
-from seatfem.study.sweep import STUDY_FREQUENCIES_HZ
 from seatfem.verification import integrator_theory as theory
 from seatfem.verification import integrators_fe as vfe
 
 QUICK = os.environ.get("SEATFEM_QUICK") == "1"
 SIZES = (0.03, 0.02) if QUICK else (0.03, 0.02, 0.012, 0.008)   # far-field element sizes, m
 EXPLICIT_INCREMENTS = 100 if QUICK else 300                    # timed per mesh
-TARGET = 0.02                                                  # accepted error on the B pressure
+TARGET = 0.02                                                  # accepted error on the B amplitude
+CUSHIONS = tuple(Cushion)                                      # SAF 6060, Elastic 15000, Elastic 20000
+COLOURS = dict(zip(CUSHIONS, ("C2", "C1", "C3")))              # one colour per cushion in every plot
 ROOT = next(p for p in (Path.cwd(), *Path.cwd().parents) if (p / "pyproject.toml").exists())
-RESULTS = ROOT / "bench" / "results" / "speed_accuracy.json"   # the measured runs (committed)
-MEASURED = (json.loads(RESULTS.read_text()) if RESULTS.exists()  # written by bench/speed_accuracy.py
-            else {"points": {}, "fronts": {}, "cycles": 0})
+# the measured runs, written by bench/speed_accuracy.py and committed (another file: set the variable)
+RESULTS = Path(os.environ.get("SEATFEM_SPEED_ACCURACY_JSON", ROOT / "bench" / "results" / "speed_accuracy.json"))
+MEASURED = (json.loads(RESULTS.read_text()) if RESULTS.exists()
+            else {"cushions": {}, "cycles": 0, "main_code": None})
+assert "cushions" in MEASURED, f"{RESULTS} predates the per-cushion study: run python bench/speed_accuracy.py"
+CASES = ("1", "10", "20", "50")                                # the measured drive frequencies (Hz)
 FIGURE = "steady_amplitude_B_Pa"                               # the error that the choice is judged by
 
 
+def measured(cushion, case):
+    """The benchmark's entry of ``cushion`` ("references", "points", "fronts", "goals") for ``case``
+    ("settle", "1", "10", "20", "50"), as a dict of those four (empty where nothing was measured)."""
+    entry = MEASURED["cushions"].get(cushion.value, {})
+    return {key: entry.get(key, {}).get(case, {} if key in ("references", "goals") else [])
+            for key in ("references", "points", "fronts", "goals")}
+
+
 def standard(point):
-    """A benchmark run with the study's element and penalty (the settings choose_fidelity prices)."""
-    return point["element"] == "quad" and point["penalty_scale"] == 10.0
+    """A run of the main code with the study's element and penalty (what the tables are made of)."""
+    return (point["element"] == "quad" and point["penalty_scale"] == 10.0
+            and point["code"] == MEASURED["main_code"])
 # -
 
 # ## 1. Where the time goes
@@ -59,12 +77,14 @@ def standard(point):
 # $$t_{explicit} = n\,\frac{c_e}{f\,\Delta t_{stable}}, \qquad t_{implicit} = n\,N\,c_i .$$
 #
 # Both grow with the mesh: $c_e$ and $c_i$ with the number of cells, and $1/\Delta t_{stable}$
-# with the inverse of the smallest cell. Here each mesh is settled and then timed for a few
-# hundred explicit increments at rest (the same force evaluations a vibrating run makes).
+# with the inverse of the smallest cell. Here each mesh is settled on each cushion and then
+# timed for a few hundred explicit increments at rest (the same force evaluations a vibrating
+# run makes). The dashed lines are the measured tables that `choose_fidelity` prices with
+# (`seatfem.study.fidelity.table(cushion).meshes`, from the benchmark's vibrating runs).
 
 # +
-def settled_seat(size):
-    seat = build_seat_model(cushion="saf6060", mesh_size=size)
+def settled_seat(cushion, size):
+    seat = build_seat_model(cushion=cushion, mesh_size=size)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         return seat, settle(seat)
@@ -83,28 +103,41 @@ def explicit_increment_cost(seat, state, increments, repeats=3):
 
 
 rows = {}
-for size in SIZES:
-    seat, state = settled_seat(size)
-    c_e, dt = explicit_increment_cost(seat, state, EXPLICIT_INCREMENTS)
-    rows[size] = dict(cells=seat.mesh.n_cells, c_e=c_e, dt=dt, seat=seat, state=state)
-    print(f"mesh {size:5.3f} m: {seat.mesh.n_cells:5d} cells, settle {state.wall_s:5.1f} s, stable step "
-          f"{dt:.3g} s, {c_e * 1e3:.2f} ms per explicit increment ({c_e / seat.mesh.n_cells * 1e6:.2f} µs per cell), "
-          f"one 20 Hz cycle {c_e / (20.0 * dt):.2f} s")
+for cushion in CUSHIONS:
+    for size in SIZES:
+        seat, state = settled_seat(cushion, size)
+        c_e, dt = explicit_increment_cost(seat, state, EXPLICIT_INCREMENTS)
+        rows[cushion, size] = dict(cells=seat.mesh.n_cells, c_e=c_e, dt=dt, seat=seat, state=state)
+        print(f"{cushion.label:13s} mesh {size:5.3f} m: {seat.mesh.n_cells:5d} cells, settle "
+              f"{state.wall_s:4.1f} s, stable step {dt:.3g} s, {c_e * 1e3:.2f} ms per explicit increment "
+              f"({c_e / seat.mesh.n_cells * 1e6:.2f} µs per cell), one 20 Hz cycle {c_e / (20.0 * dt):.2f} s")
 print(f"(load average {os.getloadavg()[0]:.1f} on this machine while timing)")
+foam = Cushion.SAF6060
+for cushion in CUSHIONS[1:]:
+    print(f"{cushion.label} against SAF 6060, mesh by mesh: stable step × "
+          + ", ".join(f"{rows[cushion, s]['dt'] / rows[foam, s]['dt']:.3f}" for s in SIZES)
+          + "; cost of an increment × "
+          + ", ".join(f"{rows[cushion, s]['c_e'] / rows[foam, s]['c_e']:.2f}" for s in SIZES))
+step_spread = max(abs(rows[c, s]["dt"] / rows[foam, s]["dt"] - 1) for c in CUSHIONS for s in SIZES)
+print(f"the settled steps of the three cushions differ by {step_spread:.1%} at most")
 
-table = {m.size_m: m for m in MESHES}
-listed = [s for s in rows if s in table]
 fig, axes = plt.subplots(1, 2, figsize=(11, 3.8))
-axes[0].loglog([rows[s]["cells"] for s in rows], [r["c_e"] * 1e3 for r in rows.values()], "o-",
-               label="measured here")
-axes[0].loglog([rows[s]["cells"] for s in listed], [table[s].explicit_increment_s * 1e3 for s in listed],
-               "s--", label="fidelity.MESHES (what choose_fidelity uses)")
+for cushion in CUSHIONS:
+    mine = {s: rows[cushion, s] for s in SIZES}
+    listed = {s: m for s in SIZES for m in table(cushion.value).meshes if math.isclose(m.size_m, s)}
+    colour = COLOURS[cushion]
+    axes[0].loglog([r["cells"] for r in mine.values()], [r["c_e"] * 1e3 for r in mine.values()], "o-",
+                   color=colour, label=f"{cushion.label}, measured here")
+    axes[0].loglog([mine[s]["cells"] for s in listed], [m.explicit_increment_s * 1e3 for m in listed.values()],
+                   "s--", color=colour, mfc="none", label=f"{cushion.label}, its table")
+    axes[1].loglog(list(mine), [r["dt"] for r in mine.values()], "o-", color=colour)
+    axes[1].loglog(list(listed), [m.stable_step_s for m in listed.values()], "s--", color=colour, mfc="none")
 axes[0].set(xlabel="cells", ylabel="ms per explicit increment", title="cost of one increment")
-axes[1].loglog(list(rows), [r["dt"] for r in rows.values()], "o-", label="measured here (settled)")
-axes[1].loglog(listed, [table[s].stable_step_s for s in listed], "s--", label="fidelity.MESHES")
-axes[1].set(xlabel="far-field element size (m)", ylabel="stable step × 0.9 (s)", title="the step")
+axes[1].set(xlabel="far-field element size (m)", ylabel="stable step × 0.9 (s)",
+            title="the step (solid: settled here; dashed: its table)")
 for ax in axes:
-    ax.grid(alpha=0.3, which="both"); ax.legend(fontsize=8)
+    ax.grid(alpha=0.3, which="both")
+axes[0].legend(fontsize=7)
 plt.tight_layout()
 plt.show()
 # -
@@ -112,16 +145,24 @@ plt.show()
 # Absolute times depend on the machine and its load; the *ratios* between meshes are what the
 # choice uses. Coarse meshes are dominated by a fixed cost per increment (Python overhead), so
 # the cost per cell falls as the mesh grows. The step falls with the far-field size because the
-# smallest cells, at the IT, are a fixed fraction of it (`it_refinement` = 4).
-#
+# smallest cells, at the IT, are a fixed fraction of it (`it_refinement` = 4). The three
+# cushions share the mesh, and the step is set in the muscle (section 2), so at rest their
+# steps differ little (the printed ratios and their largest difference). The cost of an
+# increment differs with the cushion's material law (the foam's hyperfoam, the elastic
+# cushions' Hencky law) and with the load of the machine while each was timed: run the cell
+# again to see how much of the printed ratio is noise. What differs between cushions
+# is how the seat *responds* to the drive, which is what sections 4 and 5 measure. The tables'
+# steps come from the vibrating runs, where the cushion is squeezed and released, and may sit
+# a little off the settled ones.
 # ## 2. What limits the stable step in the seat
 #
 # Every element has its own limit $\Delta t_e = L_e/c_d$ with the current dilatational wave
 # speed $c_d = \sqrt{(K_t + \tfrac43 G_t)/\rho}$; the model takes the smallest and lowers it
-# for the contact springs (tutorial 5). A map of $\Delta t_e$ on the settled coarse scene:
+# for the contact springs (tutorial 5). A map of $\Delta t_e$ on the settled coarse scene with
+# the foam cushion:
 
 # +
-seat, state = rows[SIZES[0]]["seat"], rows[SIZES[0]]["state"]
+seat, state = rows[foam, SIZES[0]]["seat"], rows[foam, SIZES[0]]["state"]
 model, solution = seat.model, state.solution
 q, system_state = solution.q, solution.system_state
 u = model.dofs.nodal(q)
@@ -155,7 +196,8 @@ print(f"elements alone {element_only:.3g} s; with the contact penalty {with_cont
 # material (its instantaneous moduli, twice the long-term ones with $g_1 = 0.5$). The foam's
 # cells are larger and the foam far softer, although its squeezed cells under the IT are thinner
 # and stiffer than at the start. The contact springs, with $\varepsilon = 10\,M/h$ taken from
-# the *cushion* elements, cost only a few per cent here: the soft slave side keeps them gentle.
+# the *cushion* elements, cost only the printed few per cent: the soft slave side keeps them
+# gentle.
 # Mass scaling of the IT cells, or a larger `it_refinement`, would buy step; both change the
 # answer near the IT, which is what the study measures.
 #
@@ -171,12 +213,13 @@ A = scale[:, None] * K.toarray()[np.ix_(free, free)] * scale[None, :]
 omega_max = math.sqrt(sla.eigvalsh(0.5 * (A + A.T))[-1])
 ratio = with_contact / (2.0 / omega_max)
 print(f"ω_max = {omega_max:.4g} rad/s, 2/ω_max = {2 / omega_max:.3g} s; the model's estimate is "
-      f"{ratio:.2f} of it")
+      f"{ratio:.2f} of it (a factor {1 / ratio:.2f} on the safe side)")
 # -
 
-# The element estimate is a bound that errs on the safe side, here by a factor of almost two
-# (for the regular 4 × 4 block of tutorial 3 it was 0.72): a run at 0.9 of it is stable with
-# room to spare, at the price of more increments than strictly needed.
+# The element estimate is a bound that errs on the safe side, here by the printed factor (for
+# the regular Quad4R block checked at the end of this tutorial the ratio is closer to one): a
+# run at 0.9 of it is stable with room to spare, at the price of more increments than strictly
+# needed.
 #
 # ## 3. Implicit: increments per cycle against accuracy
 #
@@ -197,169 +240,320 @@ for n in ns:
 plt.figure(figsize=(10, 4))
 plt.loglog(ns, period_error, "o-", label="oscillator: period error per cycle (theory)")
 plt.loglog(ns, decay, "s-", label="oscillator: amplitude lost per cycle (theory)")
-for case in ("1", "20", "50"):
-    hht = [p for p in MEASURED["points"].get(case, []) if p["integrator"] == "implicit" and standard(p)
+hht_lines = {}                   # (case, mesh size) -> [(N, error)] of the foam's HHT runs
+for case in CASES:
+    hht = [p for p in measured(foam, case)["points"] if p["integrator"] == "implicit" and standard(p)
            and p["errors"].get(FIGURE, 0.0) > 0.0]
     for size in sorted({p["mesh_size_m"] for p in hht}):
-        mine = sorted((p["increments_per_cycle"], p["errors"][FIGURE]) for p in hht if p["mesh_size_m"] == size)
-        plt.loglog(*zip(*mine), "^--", label=f"seat, {case} Hz, {size * 1e3:g} mm mesh: B amplitude")
+        line = sorted((p["increments_per_cycle"], p["errors"][FIGURE]) for p in hht if p["mesh_size_m"] == size)
+        hht_lines[case, size] = line
+        plt.loglog(*zip(*line), "^--", label=f"seat, {case} Hz, {size * 1e3:g} mm mesh: B amplitude")
 plt.axhline(TARGET, color="k", ls=":", label="2 % target")
 plt.xlabel("HHT increments per cycle N"); plt.ylabel("relative error"); plt.grid(alpha=0.3, which="both")
 plt.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))
-plt.title("HHT α = −0.05: accuracy bought by increments"); plt.tight_layout()
+plt.title("HHT α = −0.05, SAF 6060: accuracy bought by increments"); plt.tight_layout()
 plt.show()
+print(f"oscillator at N = 20: period error {period_error[list(ns).index(20)]:.2%} a cycle; "
+      f"doubling N divides it by {period_error[list(ns).index(20)] / period_error[list(ns).index(40)]:.2f}")
+for (case, size), line in hht_lines.items():
+    (n_few, e_few), (n_many, e_many) = line[0], line[-1]
+    print(f"seat {case:>2s} Hz, {size * 1e3:2g} mm: N = {n_few} → {e_few:.2%}, N = {n_many} → {e_many:.2%}"
+          + (f" (error ÷ {e_few / e_many:.1f} for N × {n_many // n_few})" if n_many > n_few else ""))
+for case in CASES:
+    runs = [p for p in measured(foam, case)["points"] if standard(p) and p["errors"].get(FIGURE, 0.0) > 0.0]
+    for integrator in ("explicit", "implicit"):
+        best = min((p for p in runs if p["integrator"] == integrator), key=lambda p: p["errors"][FIGURE],
+                   default=None)
+        if best:
+            print(f"{case:>2s} Hz: the most accurate {integrator} run measured is {best['label']}, "
+                  f"{best['errors'][FIGURE]:.2%} off")
 # -
 
-# The oscillator's errors fall as $N^{-2}$ (a second-order scheme): twenty increments a cycle
-# leave a period error near 1 %. Read the seat's lines against them. At 1 Hz on a fine enough
-# mesh the errors fall with $N$ much as theory says. At 20 Hz on the coarse meshes they hardly
-# fall: there the *mesh's* error dominates, and no time step removes it. At 50 Hz HHT stays
-# far from the reference even at 20 increments a cycle: the pressure under the IT has content
-# faster than the drive, which a few increments a cycle cannot follow (central differences,
-# with hundreds of increments a cycle for stability's sake, resolve it as a by-product).
-# Accuracy has to be bought in space and in time together.
+# The oscillator's errors fall as $N^{-2}$ (a second-order scheme: doubling $N$ divides them
+# by about four, as printed). Read the seat's lines against them: where a mesh's error falls
+# with $N$ about as theory says, the *time step's* error dominates and more increments buy
+# accuracy; where it hardly falls, the *mesh's* error dominates, and no time step removes it.
+# The faster the drive, the more the pressure under the IT has content faster than the drive
+# itself, which a few increments a cycle cannot follow, while central differences, with
+# hundreds of increments a cycle for stability's sake, resolve it as a by-product: compare the
+# most accurate explicit and HHT runs printed for each frequency. Accuracy has to be bought in
+# space and in time together.
 #
-# ## 4. The Pareto front of the measured runs
+# ## 4. The Pareto front of the measured runs, cushion by cushion
 #
-# `bench/speed_accuracy_reference.py` ran the seat scene (SAF 6060) at 1, 20 and 50 Hz on four
-# meshes, explicitly and with HHT at 10–80 increments a cycle; `bench/speed_accuracy.py`
-# compared every run with a reference (a Richardson extrapolation over the three finest meshes,
-# `seatfem.study.richardson`) and kept the results in `bench/results/speed_accuracy.json`. A
-# run is on the *Pareto front* when no other run is both cheaper and more accurate: only those
-# are worth choosing, and the choice among them is the price one pays for accuracy.
+# `bench/speed_accuracy_reference.py` ran the seat scene on each cushion at 1, 10, 20 and
+# 50 Hz on four meshes, explicitly and with HHT at 10–80 increments a cycle;
+# `bench/speed_accuracy.py` compared every run with its cushion's reference (a Richardson
+# extrapolation over the three finest meshes, `seatfem.study.richardson`, or the finest mesh
+# where the sequence does not extrapolate) and kept the results in
+# `bench/results/speed_accuracy.json`. A run is on the *Pareto front* when no other run is both
+# cheaper and more accurate: only those are worth choosing, and the choice among them is the
+# price one pays for accuracy. One row of panels per cushion:
 
 # +
-results = MEASURED
-cases = [c for c in ("1", "20", "50") if results["points"].get(c)]
-if not cases:
+shown = [(c, case) for c in CUSHIONS for case in CASES
+         if any(standard(p) and p["errors"].get(FIGURE, 0.0) > 0.0 for p in measured(c, case)["points"])]
+rows_shown = [c for c in CUSHIONS if any(c == s for s, _ in shown)]
+cols_shown = [case for case in CASES if any(case == k for _, k in shown)]
+if not shown:
     print(f"no measured runs in {RESULTS}: run `python bench/speed_accuracy.py --run` to make them")
 else:
-    fig, axes = plt.subplots(1, len(cases), figsize=(4.5 * len(cases), 4), squeeze=False)
-    for ax, case in zip(axes[0], cases):
-        points = [p for p in results["points"][case]
-                  if standard(p) and "@" not in p["label"] and p["errors"].get(FIGURE, 0.0) > 0.0]
-        front = set(results["fronts"][case])
-        for integrator, marker in (("explicit", "o"), ("implicit", "^")):
-            mine = [p for p in points if p["integrator"] == integrator]
-            ax.loglog([p["cost_s"] for p in mine], [p["errors"][FIGURE] for p in mine], marker, mfc="none",
-                      label=integrator)
-        on_front = sorted((p for p in points if p["label"] in front), key=lambda p: p["cost_s"])
-        ax.loglog([p["cost_s"] for p in on_front], [p["errors"][FIGURE] for p in on_front], "k-", lw=0.8,
-                  label="front")
-        for p in on_front:
-            ax.annotate(p["label"], (p["cost_s"], p["errors"][FIGURE]), fontsize=7)
-        ax.axhline(TARGET, color="k", ls=":", lw=0.8)
-        ax.xaxis.set_minor_formatter(NullFormatter())
-        ax.set(title=f"{case} Hz", xlabel="CPU time of the run (s)")
-    axes[0][0].set_ylabel("relative error of the B amplitude")
-    axes[0][0].legend(fontsize=8)
+    fig, axes = plt.subplots(len(rows_shown), len(cols_shown), squeeze=False, sharey=True,
+                             figsize=(3.8 * len(cols_shown), 3.3 * len(rows_shown)))
+    for i, cushion in enumerate(rows_shown):
+        for j, case in enumerate(cols_shown):
+            ax, entry = axes[i][j], measured(cushion, case)
+            points = [p for p in entry["points"] if standard(p) and p["errors"].get(FIGURE, 0.0) > 0.0]
+            if not points:
+                ax.set_axis_off()
+                ax.text(0.5, 0.5, f"{cushion.label}, {case} Hz:\nnot measured", ha="center",
+                        transform=ax.transAxes)
+                continue
+            for integrator, marker in (("explicit", "o"), ("implicit", "^")):
+                mine = [p for p in points if p["integrator"] == integrator]
+                ax.loglog([p["cost_s"] for p in mine], [p["errors"][FIGURE] for p in mine], marker,
+                          mfc="none", color=COLOURS[cushion], label=integrator)
+            front = set(entry["fronts"])
+            on_front = sorted((p for p in points if p["label"] in front), key=lambda p: p["cost_s"])
+            ax.loglog([p["cost_s"] for p in on_front], [p["errors"][FIGURE] for p in on_front], "k-",
+                      lw=0.8, label="front")
+            for p in on_front:
+                ax.annotate(p["label"], (p["cost_s"], p["errors"][FIGURE]), fontsize=6)
+            ax.axhline(TARGET, color="k", ls=":", lw=0.8)
+            ax.xaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))    # ticks 1, 2, 5, 10, 20 ... s
+            ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
+            ax.xaxis.set_minor_formatter(NullFormatter())
+            ax.set_title(f"{cushion.label}, {case} Hz", fontsize=9)
+            if i == len(rows_shown) - 1:
+                ax.set_xlabel("CPU time of the run (s)")
+        axes[i][0].set_ylabel("error of the B amplitude")
+    axes[0][0].legend(fontsize=7)
     plt.tight_layout()
     plt.show()
-    load = np.median([p["load_average"] for c in cases for p in results["points"][c]])
-    print(f"{results['cycles']} cycles a run, measured at a load average of about {load:.1f}")
+    load = np.median([p["load_average"] for c, case in shown for p in measured(c, case)["points"]])
+    print(f"{MEASURED['cycles']} cycles a run, measured at a load average of about {load:.1f}")
+for cushion in CUSHIONS:
+    for case in CASES:
+        entry = measured(cushion, case)
+        points = [p for p in entry["points"] if standard(p) and FIGURE in p["errors"]]
+        if not points:
+            continue
+        anchors = [p["label"] for p in points if p["errors"][FIGURE] == 0.0]
+        within = [p for p in points if 0.0 < p["errors"][FIGURE] <= TARGET]
+        cheapest = min(within, key=lambda p: p["cost_s"], default=None)
+        reference = entry["references"][FIGURE]
+        print(f"{cushion.label:13s} {case:>2s} Hz: reference {reference['behaviour']} "
+              f"(± {reference['uncertainty']:.1%})"
+              + (f", is the run {anchors[0]}" if anchors else "")
+              + f"; {len(within)} of {len(points) - len(anchors)} runs within {TARGET:.0%}, the cheapest "
+              + (f"{cheapest['label']} ({cheapest['cost_s']:.3g} s)" if cheapest else "none"))
 # -
 
 # Shown: the runs with the study's element (Quad4R) and penalty (10 M/h); the benchmark's
-# variants (triangles, other penalties, reruns) are in the file too. The finest mesh anchors the
-# reference, so its own error is not measurable and it is left out of the plot. Along the front the error falls about as fast as the cost rises: accuracy is
-# bought with the mesh, and the integrator decides how cheaply a mesh is run. Points off the
-# front are never worth choosing: they cost more than a front point of the same error.
+# variants (triangles, other penalties, runs on other codes) are in the file too. Where the
+# finest meshes do not extrapolate, the finest run *is* the reference, its own error is not
+# measurable, and it is left out of the plot (the printed lines name it). Along each front the
+# error falls as the cost rises: accuracy is bought with the mesh, and the integrator decides
+# how cheaply a mesh is run. Points off the front are never worth choosing: they cost more
+# than a front point of the same error. Compare the rows: where the cheapest run within the
+# target differs between cushions at one frequency, one table for all would price some
+# cushion wrongly, so each cushion gets its own table.
 #
-# ## 5. The choice, frequency by frequency
+# ## 5. The choice, cushion by cushion and frequency by frequency
 #
 # With $c_e$, $c_i$ and $\Delta t_{stable}$ of a mesh the two costs of one cycle are straight
 # lines in $f$ on a log plot (explicit $\propto 1/f$, implicit flat); they cross at the *switch
 # frequency* $f^* = c_e/(N\,c_i\,\Delta t_{stable})$. Below it implicit is cheaper, above it
-# explicit. The open marks are the benchmark's measured cycles (circles explicit, triangles HHT
-# with 20 increments a cycle, same colour as their mesh):
+# explicit. One panel per cushion, lines from its table; the open marks are the benchmark's
+# measured cycles (circles explicit, triangles HHT with 20 increments a cycle, same colour as
+# their mesh; black for the finest mesh, which only the references use):
 
 # +
 freqs = np.geomspace(0.05, 100.0, 60)
-plt.figure(figsize=(7, 4))
-for mesh, colour in zip(MESHES, ("C0", "C1", "C2", "C3", "C4")):
-    plt.loglog(freqs, mesh.explicit_increment_s / (freqs * mesh.stable_step_s), color=colour,
-               label=f"{mesh.size_m:g} m explicit")
-    plt.loglog(freqs, np.full_like(freqs, 20 * mesh.implicit_increment_s), "--", color=colour,
-               label=f"{mesh.size_m:g} m HHT, N = 20")
-colours = {m.size_m: c for m, c in zip(MESHES, ("C0", "C1", "C2", "C3", "C4"))}
-for case, points in MEASURED["points"].items():
-    for p in points:
-        if (case == "settle" or not standard(p) or p["cycle_cost_s"] is None
-                or (p["integrator"] == "implicit" and p["increments_per_cycle"] != 20)):
-            continue
-        plt.loglog(float(case), p["cycle_cost_s"], "o" if p["integrator"] == "explicit" else "^",
-                   color=colours.get(p["mesh_size_m"], "k"), mfc="none", ms=7)
-plt.xlabel("drive frequency (Hz)"); plt.ylabel("time per cycle (s)"); plt.grid(alpha=0.3, which="both")
-plt.legend(fontsize=7, ncol=2)
-plt.title("cost per cycle: lines from fidelity.MESHES, open marks measured by the benchmark")
+MESH_COLOURS = ("C0", "C1", "C2", "C3", "C4")
+fig, axes = plt.subplots(1, len(CUSHIONS), figsize=(5 * len(CUSHIONS), 4), sharey=True)
+for ax, cushion in zip(axes, CUSHIONS):
+    meshes = table(cushion.value).meshes
+    for mesh, colour in zip(meshes, MESH_COLOURS):
+        ax.loglog(freqs, mesh.cycle_s("explicit", freqs, None), color=colour,
+                  label=f"{mesh.size_m:g} m explicit")
+        if math.isfinite(mesh.implicit_increment_s):
+            ax.loglog(freqs, np.full_like(freqs, mesh.cycle_s("implicit", 1.0, 20)), "--", color=colour,
+                      label=f"{mesh.size_m:g} m HHT, N = 20")
+            print(f"{cushion.label:13s} {mesh.size_m:5g} m: switch frequency f* = "
+                  f"{mesh.explicit_increment_s / (20 * mesh.implicit_increment_s * mesh.stable_step_s):.3g} Hz "
+                  f"for N = 20")
+    colour_of = {m.size_m: c for m, c in zip(meshes, MESH_COLOURS)}
+    for case in CASES:
+        for p in measured(cushion, case)["points"]:
+            if (not standard(p) or p["cycle_cost_s"] is None
+                    or (p["integrator"] == "implicit" and p["increments_per_cycle"] != 20)):
+                continue
+            ax.loglog(float(case), p["cycle_cost_s"], "o" if p["integrator"] == "explicit" else "^",
+                      color=colour_of.get(p["mesh_size_m"], "k"), mfc="none", ms=7)
+    ax.set(xlabel="drive frequency (Hz)", title=cushion.label)
+    ax.grid(alpha=0.3, which="both")
+axes[0].set_ylabel("CPU time per cycle (s)")
+axes[0].legend(fontsize=7, ncol=2)
+plt.suptitle("cost per cycle: lines from fidelity.table(cushion), open marks measured by the benchmark")
+plt.tight_layout()
 plt.show()
 # -
 
 # Measurements and table agree in kind: explicit cost falls as $1/f$, HHT's does not. They do
-# not agree in every number — compare each mark with the line of its colour. A table of costs
-# is a model too; the benchmark that feeds it is what keeps it honest.
+# not agree in every number — compare each mark with the line of its colour (HHT's cost per
+# cycle grows with the frequency, because a more dynamic response costs more Newton
+# iterations; that is why the tables keep each HHT setting's cost *as measured at its
+# frequency*). A table of costs is a model too; the benchmark that feeds it is what keeps it
+# honest.
 #
-# `choose_fidelity(f, target=0.02)` turns these measurements into a choice: among the settings
-# measured near the frequency (mesh, integrator, increments), take the cheapest whose measured
-# error on the B amplitude is within the target. Its `reason` says why, in one sentence, and
-# every run records it in its summary.
+# **Why the cushions need different settings.** The base moves as $u_y = A\sin 2\pi f t$, so
+# its acceleration amplitude is $A(2\pi f)^2$. A body that rests on the cushion under gravity
+# can leave it only when the cushion would have to pull it down faster than gravity, which the
+# drive makes possible from $f_g = \sqrt{g/A}/(2\pi)$ on. Whether contact is lost there depends
+# on how much of the base motion the cushion passes on to the body: the foam carries the body
+# on its plateau, where a change of compression changes its stress little (tutorial 7), while
+# the elastic cushions, stiffer at their settled compression, pass more of it on. The
+# benchmark's reference runs tell which: the smallest pressure at B over the steady cycles is
+# the peak less twice the amplitude (on the finest mesh of each reference).
 
 # +
-print(f"{'f (Hz)':>7s} {'integrator':>10s} {'mesh (m)':>8s} {'N':>4s} {'error':>6s} {'50 cycles':>10s}")
-choices = {}
+scene = PaperScene()
+A, g = scene.base_amplitude_m, scene.gravity_m_s2
+print(f"base amplitude A = {A * 1e3:g} mm; A(2πf)² exceeds g = {g} m/s² from "
+      f"f_g = {math.sqrt(g / A) / (2 * math.pi):.2f} Hz on")
 for f in STUDY_FREQUENCIES_HZ:
-    choice = choose_fidelity(f, target=TARGET)
-    choices[f] = choice
-    n = "" if choice.increments_per_cycle is None else str(choice.increments_per_cycle)
-    print(f"{f:7g} {choice.integrator:>10s} {choice.mesh_size_m:8g} {n:>4s} "
-          f"{choice.expected_error:6.1%} {choice.expected_wall_s / 60:8.1f} min")
-print()
-print("why, at 20 Hz:", choices[20.0].reason)
+    print(f"  {f:5g} Hz: base acceleration {A * (2 * math.pi * f) ** 2:7.3g} m/s² = "
+          f"{A * (2 * math.pi * f) ** 2 / g:6.3g} g")
+lost_contact = {}                # cushion -> frequencies (Hz) at which B loses contact
+for cushion in CUSHIONS:
+    settled = measured(cushion, "settle")["references"].get("settled_pressure_B_Pa")
+    for case in CASES:
+        refs = measured(cushion, case)["references"]
+        if not settled or not {"steady_peak_B_Pa", FIGURE} <= set(refs):
+            continue
+        finest = int(np.argmin(refs[FIGURE]["sizes"]))
+        low = refs["steady_peak_B_Pa"]["values"][finest] - 2 * refs[FIGURE]["values"][finest]
+        if low < 0.01 * settled["value"]:
+            lost_contact.setdefault(cushion, []).append(float(case))
+        print(f"{cushion.label:13s} {case:>2s} Hz, {1e3 * refs[FIGURE]['sizes'][finest]:g} mm: B pressure "
+              f"between {low:7.0f} and {refs['steady_peak_B_Pa']['values'][finest]:6.0f} Pa "
+              f"(settled {settled['value']:.0f} Pa)")
+for cushion in CUSHIONS:
+    where = lost_contact.get(cushion)
+    print(f"{cushion.label}: " + ("contact at B lost for part of each cycle at "
+                                  + ", ".join(f"{f:g}" for f in where) + " Hz"
+                                  if where else "contact at B kept at every measured frequency"))
 # -
 
-# At 0.1 Hz a 50-cycle run lasts 500 s of simulated time: millions of explicit increments
-# against a thousand HHT ones, so implicit wins by orders of magnitude. At the high
-# frequencies a cycle is short, few explicit increments cover it, and HHT would need many
-# increments a cycle, each a Newton solve, to follow the response: explicit wins. The mesh is
-# chosen per frequency band too: a slow, nearly quasi-static response tolerates a coarser mesh
-# than a fast one.
+# Where contact at B is lost for part of each cycle, the pressure there is a train of impacts
+# rather than a sine: its peaks are sharper, a coarse mesh or a long step misses more of them,
+# and the settings that reach the target are not those of a cushion that stays in contact.
 #
+# `choose_fidelity(f, cushion=..., target=0.02)` turns these measurements into a choice: among
+# the settings its cushion's table measured at the band's frequency (mesh, integrator,
+# increments; a drive frequency uses the first band whose upper edge is at or above it, printed
+# first), take the cheapest whose measured error on the B amplitude is within the target. Its
+# `reason` says why, in one sentence, and every run records it in its summary.
+
+# +
+for cushion in CUSHIONS:
+    bands = table(cushion.value).bands
+    print(f"{cushion.label:13s} bands: " + ", ".join(
+        (f"f ≤ {edge:g} Hz" if math.isfinite(edge) else "above") + f" → measured at {bands[edge][0]:g} Hz "
+        f"({len(bands[edge][1])} settings)"
+        for edge in sorted(bands)))
+print(f"{'f (Hz)':>7s} {'cushion':>13s} {'integrator':>10s} {'mesh (m)':>8s} {'N':>4s} {'error':>6s} "
+      f"{f'{STUDY_CYCLES} cycles':>10s}  (measured at)")
+choices = {}
+for f in STUDY_FREQUENCIES_HZ:
+    for cushion in CUSHIONS:
+        choice = choose_fidelity(f, cushion=cushion.value, target=TARGET)
+        choices[f, cushion] = choice
+        n = "" if choice.increments_per_cycle is None else str(choice.increments_per_cycle)
+        print(f"{f:7g} {cushion.label:>13s} {choice.integrator:>10s} {choice.mesh_size_m:8g} {n:>4s} "
+              f"{choice.expected_error:6.1%} {choice.expected_wall_s / 60:8.1f} min  "
+              f"({table(cushion.value).band(f)[0]:g} Hz)")
+print()
+for cushion in CUSHIONS:
+    print(f"why, {cushion.label} at 10 Hz:", choices[10.0, cushion].reason)
+slowest = min(STUDY_FREQUENCIES_HZ)
+for cushion in CUSHIONS:
+    c = choices[slowest, cushion]
+    mesh = table(cushion.value).mesh_cost(c.mesh_size_m)
+    if c.integrator == "implicit":
+        print(f"{cushion.label}, {slowest:g} Hz: {STUDY_CYCLES} cycles last {STUDY_CYCLES / slowest:g} s of "
+              f"simulated time: {STUDY_CYCLES / slowest / mesh.stable_step_s:.3g} explicit increments on the "
+              f"{c.mesh_size_m * 1e3:g} mm mesh against {STUDY_CYCLES * c.increments_per_cycle} HHT ones")
+# -
+
+# At the lowest frequency a study run lasts hundreds of seconds of simulated time: millions of
+# explicit increments against at most a few thousand HHT ones (printed), so implicit wins by
+# orders of magnitude. At the high frequencies a cycle is short, few explicit increments cover it, and HHT
+# would need many increments a cycle, each a Newton solve, to follow the response: explicit
+# wins. The mesh is chosen per band too (compare the mesh column): a slow, nearly quasi-static
+# response tolerates a coarser mesh than a fast one, and a cushion that loses contact may need
+# a finer one than a cushion that does not.
+#
+# The benchmark checked the choice against its own measurements: for each cushion and measured
+# frequency, the cheapest run within the target, and the cost of the chosen setting's run
+# against it (the goal: within 1.5×).
+
+# +
+for cushion in CUSHIONS:
+    for case in CASES:
+        goal = measured(cushion, case)["goals"]
+        if not goal:
+            continue
+        cheapest = goal.get("cheapest_meeting_target")
+        line = f"{cushion.label:13s} {case:>2s} Hz: cheapest within target " + (
+            f"{cheapest['label']} ({cheapest['cost_s']:.3g} s)" if cheapest else "none")
+        if "cost_ratio" in goal:
+            line += (f"; chosen {goal['chosen_measured']['label']} ({goal['chosen_measured']['cost_s']:.3g} s), "
+                     f"× {goal['cost_ratio']:.2f}")
+        else:
+            line += f"; {goal.get('note', '')}"
+        print(line)
+# -
+
 # One warning about reading a table of measured errors: errors of space and time can have
 # opposite signs and cancel. Compare a chosen HHT setting with the same mesh at the most
 # increments measured, where the time error is nearly gone, to see the mesh's own share:
 
-for f, c in choices.items():
-    if c.integrator != "implicit":
+for (f, cushion), c in choices.items():
+    measured_at = table(cushion.value).band(f)[0]
+    if c.integrator != "implicit" or measured_at != f:
         continue
-    same_mesh = [p for p in MEASURED["points"].get(f"{f:g}", []) if p["integrator"] == "implicit"
+    same_mesh = [p for p in measured(cushion, f"{f:g}")["points"] if p["integrator"] == "implicit"
                  and standard(p) and math.isclose(p["mesh_size_m"], c.mesh_size_m) and FIGURE in p["errors"]]
     if same_mesh:
         finest_step = max(same_mesh, key=lambda p: p["increments_per_cycle"])
-        print(f"{f:g} Hz: chosen HHT/{c.increments_per_cycle} on {c.mesh_size_m * 1e3:g} mm, error "
-              f"{c.expected_error:.1%}; the same mesh with {finest_step['increments_per_cycle']} increments: "
-              f"{finest_step['errors'][FIGURE]:.1%}")
+        print(f"{cushion.label}, {f:g} Hz: chosen HHT/{c.increments_per_cycle} on {c.mesh_size_m * 1e3:g} mm, "
+              f"error {c.expected_error:.1%}; the same mesh with {finest_step['increments_per_cycle']} "
+              f"increments: {finest_step['errors'][FIGURE]:.1%}")
 
 # When the second number is the larger, the chosen setting's small error is partly a
 # cancellation: it holds for the case that was measured, and may not for a neighbouring one.
 #
 # **The checked numbers.** The model's stable-step estimate is a safe bound (between 0.5 and 1
 # of $2/\omega_{max}$) on the settled seat and in the verification record of a Quad4R block;
-# every choice's expected error is within the target; and where the benchmark ran the chosen
-# setting, its measured error is within the target too.
+# every choice's expected error is within the target; and where the benchmark ran a chosen
+# setting (on its cushion, at the frequency of the choice or the one its band was measured
+# at), that run's error is within the target too.
 
 record = vfe.stable_step_quad4r_regular()
 print(f"{record.name}: {record.computed:.3f} (must lie in [0.5, 1]), passed {record.passed}")
-checked = []
-for f, c in choices.items():
-    same = [p for p in MEASURED["points"].get(f"{f:g}", []) if p["integrator"] == c.integrator
-            and standard(p) and "@" not in p["label"] and math.isclose(p["mesh_size_m"], c.mesh_size_m)
-            and p["increments_per_cycle"] == c.increments_per_cycle and FIGURE in p["errors"]]
-    for p in same:
-        if p["errors"][FIGURE] == 0.0:
-            print(f"{f:g} Hz: chosen {p['label']}, the reference's own finest run (error not measurable)")
-            continue
-        print(f"{f:g} Hz: chosen {p['label']}, measured error {p['errors'][FIGURE]:.2%}")
-        checked.append(p["errors"][FIGURE])
+checked = {}                    # (cushion, measured frequency) -> (chosen run, its measured error)
+for (f, cushion), c in choices.items():
+    for at in {table(cushion.value).band(f)[0], f}:
+        for p in measured(cushion, f"{at:g}")["points"]:
+            if (p["integrator"] == c.integrator and standard(p) and math.isclose(p["mesh_size_m"], c.mesh_size_m)
+                    and p["increments_per_cycle"] == c.increments_per_cycle and FIGURE in p["errors"]):
+                checked[cushion, at] = (p["label"], p["errors"][FIGURE])
+for (cushion, at), (label, error) in sorted(checked.items(),
+                                           key=lambda item: (item[0][1], CUSHIONS.index(item[0][0]))):
+    print(f"{cushion.label}, {at:g} Hz: chosen {label}, measured error {error:.2%}")
+missed = {f"{cushion.label} {at:g} Hz": error for (cushion, at), (_, error) in checked.items() if error > TARGET}
 assert 0.5 <= ratio <= 1.0 and record.passed
 assert all(c.expected_error <= TARGET for c in choices.values())
-assert all(error <= TARGET for error in checked)
+assert not missed, f"chosen settings measured outside the {TARGET:.0%} target: {missed}"
