@@ -11,7 +11,8 @@ re-estimated every 100 increments): their difference is the cost of that many in
 without the start-up of a run. It reports µs per element-cycle; a least-squares fit of
 ``log(time per increment)`` on ``log(n_elements)`` gives the growth exponent, and a
 straight-line fit ``time = a + b · n`` separates the fixed cost of an increment from the cost
-per element. The breakdown times each part of the increment alone at the state reached
+per element. Beside the wall time it reports the process CPU time of the same runs
+(``cpu_us_per_element_cycle``), which time spent waiting for a busy machine's cores leaves out. The breakdown times each part of the increment alone at the state reached
 (median of repeats): material calls, the rest of the bodies, contact, the model's reduction to
 generalised dofs and its loads; the stable-step estimates and the integrator's own vector work
 are measured inside a run, by timing every call the integrator makes to the model and taking
@@ -224,16 +225,17 @@ def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
     dt = CentralDifference().safety_factor * model.stable_time_step(start.q, start.system_state)
     cd = CentralDifference(reestimate_every=100)
     settled = settle_into_contact(model, cd, start, dt)
-    samples, shares = [], []
+    samples, cpu_samples, shares = [], [], []
     for _ in range(repeats):   # the difference of two run lengths removes the start-up cost
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         short = cd.advance(model, settled, settled.time + increments * dt)
-        t1 = time.perf_counter()
+        t1, c1 = time.perf_counter(), time.process_time()
         timed = TimedSystem(model)
         end = cd.advance(timed, settled, settled.time + 2 * increments * dt)
-        t2 = time.perf_counter()
+        t2, c2 = time.perf_counter(), time.process_time()
         extra = (end.increment - settled.increment) - (short.increment - settled.increment)
         samples.append(((t2 - t1) - (t1 - t0)) / extra)
+        cpu_samples.append(((c2 - c1) - (c1 - c0)) / extra)
         n_inc = end.increment - settled.increment
         shares.append({"integrator": ((t2 - t1) - sum(timed.seconds.values())) / n_inc,
                        "stable_step_estimate": timed.seconds["stable_time_step"] / n_inc})
@@ -251,8 +253,10 @@ def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
     u_old = model.dofs.nodal(oldest.q)
     drift = max(scale_drift(b, u_old, bs)
                 for b, bs in zip(model.bodies, oldest.system_state.bodies))
+    cpu_per_increment = float(np.median(cpu_samples))
     figures = {"n_elements": n_el, "s_per_increment": per_increment,
                "us_per_element_cycle": 1e6 * per_increment / n_el,
+               "cpu_us_per_element_cycle": 1e6 * cpu_per_increment / n_el,
                "slave_nodes_in_contact": in_contact,
                "slave_nodes": int(model.contacts[0].slave_nodes.size),
                "settle_increments": settled.increment - start.increment,
@@ -275,6 +279,7 @@ def main() -> None:
     rows = [run(int(n), args.increments, args.repeats) for n in args.elements.split(",")]
     for r in rows:
         print(f"{r['n_elements']:7d} elements: {r['us_per_element_cycle']:.3f} µs/element-cycle "
+              f"(process CPU time {r['cpu_us_per_element_cycle']:.3f}) "
               f"({1e3 * r['s_per_increment']:.2f} ms/increment, {r['slave_nodes_in_contact']} of "
               f"{r['slave_nodes']} slaves in contact after {r['settle_increments']} settling "
               f"increments) | material {r['material_us_per_element']:.3f}, body rest "
