@@ -154,6 +154,7 @@ plt.show()
 # is how the seat *responds* to the drive, which is what sections 4 and 5 measure. The tables'
 # steps come from the vibrating runs, where the cushion is squeezed and released, and may sit
 # a little off the settled ones.
+#
 # ## 2. What limits the stable step in the seat
 #
 # Every element has its own limit $\Delta t_e = L_e/c_d$ with the current dilatational wave
@@ -197,8 +198,7 @@ print(f"elements alone {element_only:.3g} s; with the contact penalty {with_cont
 # cells are larger and the foam far softer, although its squeezed cells under the IT are thinner
 # and stiffer than at the start. The contact springs, with $\varepsilon = 10\,M/h$ taken from
 # the *cushion* elements, cost only the printed few per cent: the soft slave side keeps them
-# gentle.
-# Mass scaling of the IT cells, or a larger `it_refinement`, would buy step; both change the
+# gentle. Mass scaling of the IT cells, or a larger `it_refinement`, would buy step; both change the
 # answer near the IT, which is what the study measures.
 #
 # **How safe is the estimate?** The true limit is $2/\omega_{max}$, with $\omega_{max}^2$ the
@@ -366,7 +366,7 @@ for cushion in CUSHIONS:
 # frequency* $f^* = c_e/(N\,c_i\,\Delta t_{stable})$. Below it implicit is cheaper, above it
 # explicit. One panel per cushion, lines from its table; the open marks are the benchmark's
 # measured cycles (circles explicit, triangles HHT with 20 increments a cycle, same colour as
-# their mesh; black for the finest mesh, which only the references use):
+# their mesh; black for a mesh that its table does not list):
 
 # +
 freqs = np.geomspace(0.05, 100.0, 60)
@@ -448,7 +448,7 @@ for cushion in CUSHIONS:
 
 # Where contact at B is lost for part of each cycle, the pressure there is a train of impacts
 # rather than a sine: its peaks are sharper, a coarse mesh or a long step misses more of them,
-# and the settings that reach the target are not those of a cushion that stays in contact.
+# and the settings that reach the target need not be those of a cushion that stays in contact.
 #
 # `choose_fidelity(f, cushion=..., target=0.02)` turns these measurements into a choice: among
 # the settings its cushion's table measured at the band's frequency (mesh, integrator,
@@ -489,9 +489,9 @@ for cushion in CUSHIONS:
 
 # At the lowest frequency a study run lasts hundreds of seconds of simulated time: millions of
 # explicit increments against at most a few thousand HHT ones (printed), so implicit wins by
-# orders of magnitude. At the high frequencies a cycle is short, few explicit increments cover it, and HHT
-# would need many increments a cycle, each a Newton solve, to follow the response: explicit
-# wins. The mesh is chosen per band too (compare the mesh column): a slow, nearly quasi-static
+# orders of magnitude. At the high frequencies a cycle is short, few explicit increments cover
+# it, and HHT would need many increments a cycle, each a Newton solve, to follow the response:
+# explicit wins. The mesh is chosen per band too (compare the mesh column): a slow, nearly quasi-static
 # response tolerates a coarser mesh than a fast one, and a cushion that loses contact may need
 # a finer one than a cushion that does not.
 #
