@@ -251,7 +251,7 @@ class PenaltyContact:
         if not j.size:
             return
         dofs, seg = dofs[j], seg[j]
-        at = x.reshape(-1)[dofs.T]               # (6, p): the pairs' coordinates, component-major
+        at = x.reshape(-1).take(dofs.T)          # (6, p): the pairs' coordinates, component-major
         kin = segment_pair(at[0:2].T, at[2:4].T, at[4:6].T, with_tangent)
         out.gap[j] = kin.gap
         fn, k_eff, damping_force = self._normal_force(j, kin.gap, dt, state)

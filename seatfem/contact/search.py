@@ -50,7 +50,7 @@ class SegmentSearch:
 
         Unused entries hold ``m`` (one past the last segment). ``x`` is ``(n_points, 2)``.
         """
-        xt = np.ascontiguousarray(x).reshape(-1)[self._tracked_dofs]      # (2, n_tracked)
+        xt = np.ascontiguousarray(x).reshape(-1).take(self._tracked_dofs)   # (2, n_tracked)
         if self._x_at_search is not None:
             mx, my = xt[0] - self._x_at_search[0], xt[1] - self._x_at_search[1]
             if (mx * mx + my * my <= self.reuse_distance ** 2).all():
@@ -164,7 +164,7 @@ class CandidateTable:
         """``(segment, xi, distance, normal_gap)`` of :func:`closest_segment`, each ``(k,)``,
         and the winning ``entry`` (k,), an index into the flattened ``(c, k)`` table (e.g. of
         :attr:`pair_dofs`)."""
-        at = np.ascontiguousarray(x).reshape(-1)[self._dofs]              # (8, c, k)
+        at = np.ascontiguousarray(x).reshape(-1).take(self._dofs)           # (8, c, k)
         d_and_t = at[:4] - at[4:]
         d, t = d_and_t[:2], d_and_t[2:]                       # x_s − x_1, x_2 − x_1: (2, c, k)
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -174,11 +174,8 @@ class CandidateTable:
             foot = xi.clip(0.0, 1.0)
             rx, ry = d[0] - foot * t[0], d[1] - foot * t[1]
             dist2 = np.fmin(rx * rx + ry * ry + self._empty, np.inf)      # NaN → inf
+            gap = (d[0] * t[1] - d[1] * t[0]) / np.sqrt(1.0 / inv_L2)     # (x_s − x_1)·n
             best = dist2.argmin(axis=0) * self._column.size + self._column   # into (c·k,)
             distance = np.sqrt(dist2.ravel()[best])
             segment = np.where(np.isfinite(distance), self._flat_slots[best], 0)
-            length = np.sqrt(1.0 / inv_L2.ravel()[best])
-            dx, dy = d[0].ravel()[best], d[1].ravel()[best]
-            tx, ty = t[0].ravel()[best], t[1].ravel()[best]
-            gap = (dx * ty - dy * tx) / length
-        return segment, xi.ravel()[best], distance, gap, best
+        return segment, xi.ravel()[best], distance, gap.ravel()[best], best

@@ -96,7 +96,7 @@ class MasterSurface:
         s_start : (m,) arc length from the chain's first node to each segment's first node.
         perimeter : (n_chains,) total length of each chain.
         """
-        ends = np.ascontiguousarray(x).reshape(-1)[self._end_dofs]      # (2 ends, 2, m)
+        ends = np.ascontiguousarray(x).reshape(-1).take(self._end_dofs)   # (2 ends, 2, m)
         t = ends[1] - ends[0]
         length = np.hypot(t[0], t[1])
         cumulative = np.empty(self.n_segments + 1)
