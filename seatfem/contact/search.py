@@ -11,6 +11,8 @@ midpoint, so every segment closer than ``d_search`` to the node is on the list. 
 complete while no slave or master node has moved more than ``δ`` since the search (the node
 moves ≤ δ, a midpoint ≤ δ, a half length grows ≤ δ), so it is rebuilt only then: in an
 explicit run that is once every many steps, and the answer is the same as searching every call.
+Between searches every call projects each slave node on all its candidates at once
+(:class:`CandidateTable`, laid out once per search), and keeps the nearest.
 """
 
 from __future__ import annotations
