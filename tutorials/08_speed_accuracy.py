@@ -61,6 +61,13 @@ def measured(cushion, case):
             for key in ("references", "points", "fronts", "goals")}
 
 
+def plain_log_ticks(axis):
+    """Label a log axis at 1, 2, 5 × 10^k with plain numbers (readable over less than a decade too)."""
+    axis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+    axis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
+    axis.set_minor_formatter(NullFormatter())
+
+
 def standard(point):
     """A run of the main code with the study's element and penalty (what the tables are made of)."""
     return (point["element"] == "quad" and point["penalty_scale"] == 10.0
@@ -137,6 +144,8 @@ axes[1].set(xlabel="far-field element size (m)", ylabel="stable step × 0.9 (s)"
             title="the step (solid: settled here; dashed: its table)")
 for ax in axes:
     ax.grid(alpha=0.3, which="both")
+    plain_log_ticks(ax.xaxis)
+    plain_log_ticks(ax.yaxis)
 axes[0].legend(fontsize=7)
 plt.tight_layout()
 plt.show()
@@ -320,9 +329,7 @@ else:
             for p in on_front:
                 ax.annotate(p["label"], (p["cost_s"], p["errors"][FIGURE]), fontsize=6)
             ax.axhline(TARGET, color="k", ls=":", lw=0.8)
-            ax.xaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))    # ticks 1, 2, 5, 10, 20 ... s
-            ax.xaxis.set_major_formatter(FuncFormatter(lambda x, _: f"{x:g}"))
-            ax.xaxis.set_minor_formatter(NullFormatter())
+            plain_log_ticks(ax.xaxis)
             ax.set_title(f"{cushion.label}, {case} Hz", fontsize=9)
             if i == len(rows_shown) - 1:
                 ax.set_xlabel("CPU time of the run (s)")
