@@ -460,18 +460,28 @@ for cushion in CUSHIONS:
 # `choose_fidelity(f, cushion=..., target=0.02)` turns these measurements into a choice: among
 # the settings its cushion's table measured at the band's frequency (mesh, integrator,
 # increments; a drive frequency uses the first band whose upper edge is at or above it, printed
-# first), take the cheapest whose measured error on the B amplitude is within the target. Its
-# `reason` says why, in one sentence, and every run records it in its summary.
+# first), take the cheapest whose measured error on the B amplitude is within the target. An
+# error is only as good as the reference it is measured against: where the band's reference is
+# itself uncertain by more than the target (its Richardson estimate, or the spread of its
+# meshes where they do not extrapolate), a closer target cannot be checked, and the choice is
+# held to that uncertainty instead (the column "held to"). Its `reason` says why, in one
+# sentence, and every run records it in its summary.
 
 # +
+def held_to(cushion, f):
+    """The error a choice at ``f`` is held to: the target, or its band's reference uncertainty
+    where that is larger."""
+    return max(TARGET, table(cushion.value).band(f).reference_uncertainty)
+
+
 for cushion in CUSHIONS:
     bands = table(cushion.value).bands
     print(f"{cushion.label:13s} bands: " + ", ".join(
-        (f"f ≤ {edge:g} Hz" if math.isfinite(edge) else "above") + f" → measured at {bands[edge][0]:g} Hz "
-        f"({len(bands[edge][1])} settings)"
-        for edge in sorted(bands)))
+        (f"f ≤ {edge:g} Hz" if math.isfinite(edge) else "above")
+        + f" → measured at {bands[edge].frequency_hz:g} Hz ({len(bands[edge].settings)} settings, "
+        f"reference ± {bands[edge].reference_uncertainty:.1%})" for edge in sorted(bands)))
 print(f"{'f (Hz)':>7s} {'cushion':>13s} {'integrator':>10s} {'mesh (m)':>8s} {'N':>4s} {'error':>6s} "
-      f"{f'{STUDY_CYCLES} cycles':>10s}  (measured at)")
+      f"{'held to':>7s} {f'{STUDY_CYCLES} cycles':>10s}  (measured at)")
 choices = {}
 for f in STUDY_FREQUENCIES_HZ:
     for cushion in CUSHIONS:
@@ -479,8 +489,8 @@ for f in STUDY_FREQUENCIES_HZ:
         choices[f, cushion] = choice
         n = "" if choice.increments_per_cycle is None else str(choice.increments_per_cycle)
         print(f"{f:7g} {cushion.label:>13s} {choice.integrator:>10s} {choice.mesh_size_m:8g} {n:>4s} "
-              f"{choice.expected_error:6.1%} {choice.expected_wall_s / 60:8.1f} min  "
-              f"({table(cushion.value).band(f)[0]:g} Hz)")
+              f"{choice.expected_error:6.1%} {held_to(cushion, f):7.1%} {choice.expected_wall_s / 60:8.1f} min  "
+              f"({table(cushion.value).band(f).frequency_hz:g} Hz)")
 print()
 for cushion in CUSHIONS:
     print(f"why, {cushion.label} at 10 Hz:", choices[10.0, cushion].reason)
@@ -528,8 +538,7 @@ for cushion in CUSHIONS:
 # increments measured, where the time error is nearly gone, to see the mesh's own share:
 
 for (f, cushion), c in choices.items():
-    measured_at = table(cushion.value).band(f)[0]
-    if c.integrator != "implicit" or measured_at != f:
+    if c.integrator != "implicit" or table(cushion.value).band(f).frequency_hz != f:
         continue
     same_mesh = [p for p in measured(cushion, f"{f:g}")["points"] if p["integrator"] == "implicit"
                  and standard(p) and math.isclose(p["mesh_size_m"], c.mesh_size_m) and FIGURE in p["errors"]]
@@ -544,23 +553,26 @@ for (f, cushion), c in choices.items():
 #
 # **The checked numbers.** The model's stable-step estimate is a safe bound (between 0.5 and 1
 # of $2/\omega_{max}$) on the settled seat and in the verification record of a Quad4R block;
-# every choice's expected error is within the target; and where the benchmark ran a chosen
-# setting (on its cushion, at the frequency of the choice or the one its band was measured
-# at), that run's error is within the target too.
+# every choice's expected error is within what it is held to (the target, or the reference's
+# uncertainty where that is larger); and where the benchmark ran a chosen setting (on its
+# cushion, at the frequency of the choice or the one its band was measured at), that run's
+# error is within the same bound, taken at the frequency of the run.
 
 record = vfe.stable_step_quad4r_regular()
 print(f"{record.name}: {record.computed:.3f} (must lie in [0.5, 1]), passed {record.passed}")
 checked = {}                    # (cushion, measured frequency) -> (chosen run, its measured error)
 for (f, cushion), c in choices.items():
-    for at in {table(cushion.value).band(f)[0], f}:
+    for at in {table(cushion.value).band(f).frequency_hz, f}:
         for p in measured(cushion, f"{at:g}")["points"]:
             if (p["integrator"] == c.integrator and standard(p) and math.isclose(p["mesh_size_m"], c.mesh_size_m)
                     and p["increments_per_cycle"] == c.increments_per_cycle and FIGURE in p["errors"]):
                 checked[cushion, at] = (p["label"], p["errors"][FIGURE])
 for (cushion, at), (label, error) in sorted(checked.items(),
                                            key=lambda item: (item[0][1], CUSHIONS.index(item[0][0]))):
-    print(f"{cushion.label}, {at:g} Hz: chosen {label}, measured error {error:.2%}")
-missed = {f"{cushion.label} {at:g} Hz": error for (cushion, at), (_, error) in checked.items() if error > TARGET}
+    print(f"{cushion.label}, {at:g} Hz: chosen {label}, measured error {error:.2%} "
+          f"(held to {held_to(cushion, at):.1%})")
+missed = {f"{cushion.label} {at:g} Hz": error for (cushion, at), (_, error) in checked.items()
+          if error > held_to(cushion, at)}
 assert 0.5 <= ratio <= 1.0 and record.passed
-assert all(c.expected_error <= TARGET for c in choices.values())
-assert not missed, f"chosen settings measured outside the {TARGET:.0%} target: {missed}"
+assert all(c.expected_error <= held_to(cushion, f) for (f, cushion), c in choices.items())
+assert not missed, f"chosen settings measured outside what they are held to: {missed}"
