@@ -266,8 +266,9 @@ print(f"oscillator at N = 20: period error {period_error[list(ns).index(20)]:.2%
       f"doubling N divides it by {period_error[list(ns).index(20)] / period_error[list(ns).index(40)]:.2f}")
 for (case, size), line in hht_lines.items():
     (n_few, e_few), (n_many, e_many) = line[0], line[-1]
-    print(f"seat {case:>2s} Hz, {size * 1e3:2g} mm: N = {n_few} → {e_few:.2%}, N = {n_many} → {e_many:.2%}"
-          + (f" (error ÷ {e_few / e_many:.1f} for N × {n_many // n_few})" if n_many > n_few else ""))
+    print(f"seat {case:>2s} Hz, {size * 1e3:2g} mm: N = {n_few} → {e_few:.2%}"
+          + (f", N = {n_many} → {e_many:.2%} (error ÷ {e_few / e_many:.1f} for N × {n_many // n_few})"
+             if n_many > n_few else " (one step measured)"))
 for case in CASES:
     runs = [p for p in measured(foam, case)["points"] if standard(p) and p["errors"].get(FIGURE, 0.0) > 0.0]
     for integrator in ("explicit", "implicit"):
@@ -331,10 +332,11 @@ else:
             ax.axhline(TARGET, color="k", ls=":", lw=0.8)
             plain_log_ticks(ax.xaxis)
             ax.set_title(f"{cushion.label}, {case} Hz", fontsize=9)
-            if i == len(rows_shown) - 1:
-                ax.set_xlabel("CPU time of the run (s)")
-        axes[i][0].set_ylabel("error of the B amplitude")
-    axes[0][0].legend(fontsize=7)
+            ax.set_xlabel("CPU time of the run (s)", fontsize=8)
+        first = next(ax for ax in axes[i] if ax.axison)      # the row's first panel with data
+        first.set_ylabel("error of the B amplitude")
+        first.yaxis.set_tick_params(labelleft=True)
+    next(ax for ax in axes.flat if ax.axison).legend(fontsize=7)
     plt.tight_layout()
     plt.show()
     load = np.median([p["load_average"] for c, case in shown for p in measured(c, case)["points"]])
