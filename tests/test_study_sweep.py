@@ -18,7 +18,8 @@ from seatfem.study import local_workers
 from seatfem.errors import InputError, NumericalFailure
 from seatfem.study.cushions import Cushion
 from seatfem.study.study_files import finished_summary
-from seatfem.study.sweep import Case, RunSettings, run_study, study_cases
+from seatfem.study.cases import STUDY_FREQUENCIES_HZ, Case, RunSettings, study_cases
+from seatfem.study.sweep import run_study
 
 QUICK = dict(quick=True, cycles=1, integrator="explicit", mesh_size=0.03)
 CASES = [Case(Cushion.SAF6060, 20.0), Case(Cushion.ELASTIC20000, 20.0)]
@@ -41,7 +42,7 @@ def quick_study(tmp_path_factory):
 def test_cases_are_named_and_checked():
     cases = study_cases()
     assert len(cases) == 18 and cases[0].name == "saf6060_0.1hz"
-    assert {c.frequency_hz for c in cases} == set(sweep.STUDY_FREQUENCIES_HZ)
+    assert {c.frequency_hz for c in cases} == set(STUDY_FREQUENCIES_HZ)
     assert [c.name for c in study_cases(["elastic20000", "saf6060"], [20, 20.0, 50])] == [
         "elastic20000_20hz", "saf6060_20hz", "elastic20000_50hz", "saf6060_50hz"]
     for bad, words in [((["memoryfoam"], [20]), "cushion"), ((["saf6060"], [0.0]), "frequency"),
@@ -236,3 +237,14 @@ def test_a_dead_worker_fails_its_case_with_the_main_guard_hint(tmp_path, monkeyp
     assert [o.status for o in result.outcomes] == ["failed", "finished"]
     assert "terminated abruptly" in result.outcomes[0].error
     assert 'if __name__ == "__main__":' in result.outcomes[0].error
+
+
+def test_auto_cases_start_longest_expected_first_and_others_keep_their_order():
+    from seatfem.study.sweep import longest_first
+    cases = study_cases(frequencies=(0.1, 10.0, 50.0))
+    auto = RunSettings()
+    ordered = longest_first(cases, auto)
+    expected = [auto.expected_wall_s(c) for c in ordered]
+    assert sorted(ordered, key=lambda c: c.name) == sorted(cases, key=lambda c: c.name)
+    assert expected == sorted(expected, reverse=True) and expected[0] > expected[-1]
+    assert longest_first(cases, RunSettings(integrator="explicit")) == cases

@@ -71,7 +71,8 @@ def run_study_command(args) -> int:
     """Run the study; print the claims table; exit code as in the module docstring."""
     from seatfem.study.claims import claims_markdown
     from seatfem.study.cushions import Cushion
-    from seatfem.study.sweep import STUDY_FREQUENCIES_HZ, run_study, study_cases
+    from seatfem.study.cases import STUDY_FREQUENCIES_HZ, study_cases
+    from seatfem.study.sweep import run_study
 
     cases = study_cases(args.cushions or tuple(Cushion), args.frequencies or STUDY_FREQUENCIES_HZ)
     if args.workers is not None and args.workers < 1:

@@ -16,10 +16,10 @@ case:
 After every case that ends, ``study.json`` and ``claims.md`` are rewritten atomically
 (:mod:`seatfem.study.study_files`), and one line on stderr says what happened, how many cases are
 done and the ETA. The claims table compares the summaries with the paper
-(:mod:`seatfem.study.claims`).
-
->>> [c.name for c in study_cases(["saf6060"], [0.1, 20])]
-['saf6060_0.1hz', 'saf6060_20hz']
+(:mod:`seatfem.study.claims`). With ``integrator="auto"`` the waiting cases start longest
+expected first, so that the last to end is a short one (the wall time of a study on a few
+workers is then close to its CPU time over the workers). The cases themselves are
+:mod:`seatfem.study.cases`'.
 """
 
 from __future__ import annotations
@@ -32,19 +32,16 @@ from pathlib import Path
 
 from seatfem.errors import InputError, check_range
 from seatfem.study.checkpoint import CHECKPOINT_NAME, load_checkpoint
-from seatfem.study.claims import ClaimCheck, case_name, check_claims
-from seatfem.study.cushions import Cushion
+from seatfem.study.cases import Case, RunSettings, study_cases
+from seatfem.study.claims import ClaimCheck, check_claims
 from seatfem.study.local_workers import (DEFAULT_WORKERS, default_executor, interrupt_workers,
                                          single_threaded_workers)
 from seatfem.study.run import run_case
-from seatfem.study.run_inputs import (QUICK_CYCLES, STUDY_CYCLES, Options, Sampling,
-                                     prepare_inputs)
+from seatfem.study.run_inputs import QUICK_CYCLES, STUDY_CYCLES
 from seatfem.study.study_progress import StudyProgress
 from seatfem.study.study_files import (case_rows, claim_summaries, finished_summary,
                                        open_study_dir, read_summary, write_study_files)
 
-#: The study's frequencies, Hz: the paper's five and the 30 Hz its abstract names.
-STUDY_FREQUENCIES_HZ = (0.1, 1.0, 10.0, 20.0, 30.0, 50.0)
 #: Where ``seatfem figures`` and the tutorials keep the study's runs (not under version control).
 FIGURES_STUDY_DIR = Path("runs") / "study"
 #: The figures' study: the paper's five frequencies (its Table 4; 30 Hz, named only in its
@@ -57,62 +54,6 @@ FIGURES_ACCURACY_TARGET = 0.1
 #: Added to a case's error when its worker process died: the usual cause in a script.
 BROKEN_POOL_HINT = (" (the worker processes are spawned and import the calling script: a script "
                     "that runs a study must guard it with `if __name__ == \"__main__\":`)")
-
-
-@dataclass(frozen=True)
-class Case:
-    """One case of the study: a cushion at a base frequency (Hz)."""
-
-    cushion: Cushion
-    frequency_hz: float
-
-    @property
-    def name(self) -> str:
-        """``"saf6060_0.1hz"``, ``"elastic20000_20hz"``: the case's directory name."""
-        return case_name(self.cushion.value, self.frequency_hz)
-
-
-def study_cases(cushions=tuple(Cushion), frequencies=STUDY_FREQUENCIES_HZ) -> list[Case]:
-    """Every cushion × every frequency, frequency-major (each frequency's cushions together);
-    repeats dropped.
-
-    Raises
-    ------
-    InputError
-        An unknown cushion, a frequency ≤ 0, or no case at all.
-    """
-    parsed = [Cushion.parse(c) if isinstance(c, str) else Cushion(c) for c in cushions]
-    hz = [check_range("frequency_hz", f, 0.0, low_open=True) for f in frequencies]
-    cases = list(dict.fromkeys(Case(c, f) for f in hz for c in parsed))
-    if not cases:
-        raise InputError("cases = [] is not allowed: give at least one cushion and one frequency")
-    return cases
-
-
-@dataclass(frozen=True)
-class RunSettings:
-    """The :func:`~seatfem.study.run.run_case` options every case of a study shares."""
-
-    quick: bool = False
-    cycles: int = STUDY_CYCLES
-    integrator: str = "auto"
-    mesh_size: float | None = None
-    accuracy_target: float = 0.02
-
-    def run_kwargs(self, case: Case) -> dict:
-        """Keyword arguments of ``run_case`` for ``case`` (without ``out_dir`` and ``resume``)."""
-        return {"cushion": case.cushion, "frequency_hz": case.frequency_hz,
-                "cycles": self.cycles, "mesh_size": self.mesh_size,
-                "integrator": self.integrator, "quick": self.quick, "progress": False,
-                "accuracy_target": self.accuracy_target}
-
-    def inputs(self, case: Case) -> dict:
-        """The inputs dict ``run_case`` would record for ``case`` (InputError on bad input)."""
-        _, inputs, _ = prepare_inputs(None, case.cushion, case.frequency_hz, self.cycles, None,
-                                      self.mesh_size, Options(integrator=self.integrator,
-                                                              accuracy_target=self.accuracy_target),
-                                      self.quick, Sampling.for_mode(self.quick))
-        return inputs
 
 
 @dataclass
@@ -168,6 +109,15 @@ def run_one_case(case: Case, settings: RunSettings, case_dir: str | Path,
     summary = read_summary(case_dir)         # as it reads back, like a skipped case's
     return CaseOutcome(case, "finished", result.summary if summary is None else summary, None,
                        clock.perf_counter() - started, result.resumed)
+
+
+def longest_first(cases: list[Case], settings: RunSettings) -> list[Case]:
+    """``cases`` by decreasing expected wall time when every case has one (``"auto"``), else
+    as given."""
+    expected = [settings.expected_wall_s(case) for case in cases]
+    if any(e is None for e in expected):
+        return cases
+    return [c for _, c in sorted(zip(expected, cases), key=lambda pair: -pair[0])]
 
 
 def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto",
@@ -232,7 +182,7 @@ def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto
         summary = finished_summary(out / case.name, inputs[case])
         if summary is not None:
             sweep.end(CaseOutcome(case, "skipped", summary, None, 0.0))
-    waiting = [c for c in cases if c not in sweep.outcomes]
+    waiting = longest_first([c for c in cases if c not in sweep.outcomes], settings)
     sweep.write()
     own = executor is None and bool(waiting)
     window = None

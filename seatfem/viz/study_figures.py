@@ -174,7 +174,7 @@ def max_pressure_vs_frequency(study: StudyRuns, path: str | Path, frequencies=No
 def _frequencies(study: StudyRuns, frequencies) -> tuple[float, ...]:
     """The given frequencies, or the study's paper frequencies and every frequency it ran."""
     if frequencies is None:
-        from seatfem.study.sweep import STUDY_FREQUENCIES_HZ
+        from seatfem.study.cases import STUDY_FREQUENCIES_HZ
         return tuple(sorted(set(STUDY_FREQUENCIES_HZ) | set(study.frequencies)))
     return tuple(float(f) for f in frequencies)
 
