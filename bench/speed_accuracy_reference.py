@@ -17,6 +17,8 @@ not fit the compute budget), and the step sequence 20/40/80 increments a cycle a
 0.03/0.02 m and 10 on 0.012 m at 1 Hz. (HHT at 50 Hz was measured on an earlier code: 6–19 %
 off on meshes that explicit runs resolve within 1 %, at a higher cost.) ``variants`` — Tri3 and
 penalty scales 3 and 30 at 20 Hz (SAF 6060), with a Quad4R control point on that code.
+``controls`` — seven points of the main sweep to run again on a later code (their CPU-time
+ratios rescale the fidelity tables' costs to it).
 ``--cushion all`` lists every cushion's references first, then every cushion's sweep, so that
 a second process with ``--reverse`` works from the other end of the same list.
 Explicit runs at 1 Hz are not run: the explicit step does not depend on the drive, so their
@@ -103,6 +105,17 @@ def variant_points(cushion: str = "saf6060") -> list[dict]:
     pts += [point(cushion, 20.0, "explicit", h, element="tri") for h in (0.02, 0.012)]
     pts += [point(cushion, 20.0, "explicit", 0.012, penalty_scale=s) for s in (3.0, 30.0)]
     return pts
+
+
+def control_points() -> list[dict]:
+    """Points of the main sweep that a later code runs again, so that the ratio of their CPU
+    times rescales the measured costs to that code (``speed_accuracy.py --fidelity-table
+    --scale-from CODE``): explicit and HHT on a coarse and the default mesh, and a settle."""
+    return [settle_point(0.012), point("saf6060", 20.0, "explicit", 0.03),
+            point("saf6060", 20.0, "explicit", 0.012),
+            point("saf6060", 10.0, "implicit", 0.02, 20), point("saf6060", 10.0, "implicit", 0.012, 20),
+            point("elastic20000", 10.0, "explicit", 0.012),
+            point("elastic20000", 10.0, "implicit", 0.02, 20)]
 
 
 def sampling_for(p: dict) -> Sampling:
@@ -196,7 +209,7 @@ def run_missing(points: list[dict], path: Path = RESULTS) -> list[dict]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--set", choices=("reference", "sweep", "all", "variants"),
+    parser.add_argument("--set", choices=("reference", "sweep", "all", "variants", "controls"),
                         default="all")
     parser.add_argument("--cushion", default="saf6060",
                         help="saf6060, elastic15000, elastic20000 or all")
@@ -211,6 +224,8 @@ def main() -> None:
         points += [p for c in cushions for p in sweep_points(c)]
     if args.set == "variants":
         points += [p for c in cushions for p in variant_points(c)]
+    if args.set == "controls":
+        points += control_points()
     new = run_missing(points[::-1] if args.reverse else points)
     print(json.dumps({"points_run": len(new), "wall_s": sum(r.get("wall_s", 0.0) for r in new),
                       "failed": sum("failed" in r for r in new)}))

@@ -1,9 +1,10 @@
 """Choose the integrator, mesh and step of a run from an accuracy target and measured costs.
 
-The rule, in one sentence: **of the settings measured at the nearest study frequency at or
-above the drive's, take the cheapest whose error on the B amplitude is within the target,
-pricing central differences by simulated time over the stable step and HHT-α by its measured
-cost per cycle.**
+The rule, in one sentence: **of the settings measured on the cushion at the nearest study
+frequency at or above the drive's, take the cheapest whose error on the B amplitude is within
+the target — or within the reference's own uncertainty there when that is larger — pricing
+central differences by simulated time over the stable step and HHT-α by its measured cost per
+cycle.**
 
 Why two prices. Central differences must resolve the fastest wave in the smallest element, so
 one cycle costs ``(1/f)/Δt_stable`` increments whatever the drive does; HHT-α is unconditionally
@@ -28,20 +29,21 @@ grow with the cycles alike, so the choice is made for the study's 50 cycles and 
 depend on the ``cycles`` a run asks for (only the expected wall time does). An HHT cycle
 measured at the band's frequency prices the lower frequencies of its band from above.
 
-The numbers in :data:`MESHES` and :data:`MEASURED` come from the paper scene (SAF 6060,
-Quad4R, penalty scale 10): ``python bench/speed_accuracy_reference.py --set all`` runs the
+The numbers live in :mod:`seatfem.study.fidelity_tables`, one table per cushion (the elastic
+cushions lose contact under the IT at 10 Hz and need other settings than the foam, which stays
+in contact): ``python bench/speed_accuracy_reference.py --set all --cushion all`` runs the
 points (6 cycles each; the B amplitude over the last 3), ``python bench/speed_accuracy.py``
-compares them with the reference (Richardson over the three finest meshes where the observed
-order is credible, else the finest mesh) and writes ``bench/results/speed_accuracy.json``;
-``python bench/speed_accuracy.py --fidelity-table`` prints the two tables below from it.
-Costs are CPU seconds of one core of the shared 2-core machine (load average 8–14 while
-measured, which inflates them against an idle core).
+compares them with each cushion's reference (Richardson over the three finest meshes where the
+observed order is credible, else the finest mesh) and writes
+``bench/results/speed_accuracy.json``; ``python bench/speed_accuracy.py --fidelity-table``
+prints the tables from it. Costs are CPU seconds of one core.
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from seatfem.errors import InputError, check_range
 from seatfem.study.cushions import Cushion
@@ -130,82 +132,74 @@ class Setting:
     cycle_s: float | None = None
 
 
-#: Measured mesh costs, coarse to fine (``--fidelity-table``; medians over the runs on each mesh).
-MESHES = (
-    MeshCost(0.03, 6.27e-05, 0.00176, 0.0649, 2),
-    MeshCost(0.02, 4.33e-05, 0.0017, 0.0965, 2.61),
-    MeshCost(0.012, 2.67e-05, 0.00213, 0.282, 7.3),
-)
+class Band(NamedTuple):
+    """The settings measured at one frequency of a cushion.
 
-#: ``{band upper edge (Hz): (measured frequency (Hz), settings)}``: a drive frequency uses the
-#: first band whose edge is at or above it (the more dynamic neighbour).
-MEASURED = {
-    1.0: (1.0, (
-        Setting('implicit', 0.03, 20, 0.0172, 0.79),
-        Setting('implicit', 0.02, 10, 0.0269, 1.16),
-        Setting('implicit', 0.02, 20, 0.0114, 1.47),
-        Setting('implicit', 0.02, 40, 0.00392, 2.05),
-        Setting('implicit', 0.03, 80, 0.0356, 2.46),
-        Setting('implicit', 0.02, 80, 0.00766, 3.33),
-        Setting('implicit', 0.012, 20, 0.019, 2.86),
-        Setting('implicit', 0.012, 10, 0.0355, 3.19),
-        Setting('implicit', 0.012, 40, 0.00351, 4.05),
-        Setting('implicit', 0.012, 80, 0.000262, 6.21),
-    )),
-    20.0: (20.0, (
-        Setting('explicit', 0.03, None, 0.0554),
-        Setting('implicit', 0.03, 10, 0.0785, 1.73),
-        Setting('explicit', 0.02, None, 0.0411),
-        Setting('implicit', 0.03, 20, 0.066, 2.17),
-        Setting('implicit', 0.03, 40, 0.0542, 2.64),
-        Setting('implicit', 0.02, 20, 0.0542, 3.04),
-        Setting('implicit', 0.02, 10, 0.0644, 3.21),
-        Setting('implicit', 0.02, 40, 0.0419, 3.67),
-        Setting('explicit', 0.012, None, 0.0178),
-        Setting('implicit', 0.012, 20, 0.0204, 8.65),
-        Setting('implicit', 0.012, 10, 0.0289, 9.63),
-    )),
-    math.inf: (50.0, (
-        Setting('explicit', 0.03, None, 0.222),
-        Setting('explicit', 0.02, None, 0.191),
-        Setting('explicit', 0.012, None, 0.00908),
-        Setting('implicit', 0.02, 10, 0.186, 4.75),
-        Setting('implicit', 0.02, 20, 0.174, 5.24),
-        Setting('implicit', 0.012, 20, 0.0613, 14.7),
-        Setting('implicit', 0.012, 10, 0.127, 16.4),
-    )),
-}
+    Attributes
+    ----------
+    frequency_hz : float
+        Where they were measured, Hz.
+    settings : tuple of Setting
+        Every measured setting but the reference's own runs.
+    reference_uncertainty : float
+        Relative uncertainty of the reference there (its Richardson GCI, or the spread of its
+        meshes where the sequence does not extrapolate): a target below it cannot be checked.
+    """
+
+    frequency_hz: float
+    settings: tuple[Setting, ...]
+    reference_uncertainty: float = 0.0
 
 
+@dataclass(frozen=True)
+class CushionTable:
+    """Everything measured on one cushion.
 
-def mesh_cost(size_m: float) -> MeshCost:
-    """The measured costs of mesh ``size_m``."""
-    for mesh in MESHES:
-        if math.isclose(mesh.size_m, size_m):
-            return mesh
-    raise InputError(f"mesh_size = {size_m!r} is not allowed: must be one of the measured "
-                     f"{', '.join(f'{m.size_m:g}' for m in MESHES)}")
+    Attributes
+    ----------
+    meshes : tuple of MeshCost
+        Coarse to fine.
+    bands : dict
+        ``{band upper edge (Hz): Band}``: a drive frequency uses the first band whose edge is at
+        or above it (the more dynamic neighbour).
+    """
+
+    meshes: tuple[MeshCost, ...]
+    bands: dict[float, Band]
+
+    def mesh_cost(self, size_m: float) -> MeshCost:
+        """The measured costs of mesh ``size_m``."""
+        for mesh in self.meshes:
+            if math.isclose(mesh.size_m, size_m):
+                return mesh
+        raise InputError(f"mesh_size = {size_m!r} is not allowed: must be one of the measured "
+                         f"{', '.join(f'{m.size_m:g}' for m in self.meshes)}")
+
+    def band(self, frequency_hz: float) -> Band:
+        """The measured band that ``frequency_hz`` uses."""
+        for edge in sorted(self.bands):
+            if frequency_hz <= edge:
+                return self.bands[edge]
+        raise AssertionError("the last band is unbounded")
+
+    def cycle_s(self, setting: Setting, frequency_hz: float) -> float:
+        """One cycle of ``setting`` at ``frequency_hz``, CPU s (HHT: as measured at the band's
+        frequency; explicit: :meth:`MeshCost.cycle_s`)."""
+        if setting.cycle_s is not None:
+            return setting.cycle_s
+        return self.mesh_cost(setting.mesh_size_m).cycle_s(setting.integrator, frequency_hz,
+                                                           setting.increments_per_cycle)
+
+    def run_cost_s(self, setting: Setting, frequency_hz: float, cycles: int) -> float:
+        """Settle plus ``cycles`` cycles of ``setting`` at ``frequency_hz``, CPU s."""
+        return (self.mesh_cost(setting.mesh_size_m).settle_s
+                + cycles * self.cycle_s(setting, frequency_hz))
 
 
-def band(frequency_hz: float) -> tuple[float, tuple[Setting, ...]]:
-    """The measured frequency and the settings that ``frequency_hz`` uses."""
-    for edge in sorted(MEASURED):
-        if frequency_hz <= edge:
-            return MEASURED[edge]
-    raise AssertionError("the last band is unbounded")
-
-
-def run_cost_s(setting: Setting, frequency_hz: float, cycles: int) -> float:
-    """Settle plus ``cycles`` cycles of ``setting`` at ``frequency_hz``, CPU s."""
-    mesh = mesh_cost(setting.mesh_size_m)
-    return mesh.settle_s + cycles * _cycle_s(setting, frequency_hz)
-
-
-def _cycle_s(setting: Setting, frequency_hz: float) -> float:
-    if setting.cycle_s is not None:
-        return setting.cycle_s
-    return mesh_cost(setting.mesh_size_m).cycle_s(setting.integrator, frequency_hz,
-                                                  setting.increments_per_cycle)
+def table(cushion: str) -> CushionTable:
+    """The measured table of ``cushion`` (``"saf6060"``, ``"elastic15000"``, ``"elastic20000"``)."""
+    from seatfem.study.fidelity_tables import TABLES     # data, kept beside the rule
+    return TABLES[Cushion.parse(cushion)]
 
 
 def choose_fidelity(frequency_hz: float, *, cushion: str = "saf6060", target: float = 0.02,
@@ -217,10 +211,11 @@ def choose_fidelity(frequency_hz: float, *, cushion: str = "saf6060", target: fl
     frequency_hz : float
         Drive frequency f > 0, Hz.
     cushion : str
-        ``"saf6060"``, ``"elastic15000"`` or ``"elastic20000"``; the tables are measured on
-        SAF 6060 and serve every cushion.
+        ``"saf6060"``, ``"elastic15000"`` or ``"elastic20000"``: whose measured table is used.
     target : float
-        Accepted relative error on the B amplitude, in (0, 1).
+        Accepted relative error on the B amplitude, in (0, 1). Where the band's reference is
+        itself less certain than that, its uncertainty is the target (a closer one cannot be
+        checked), and the reason says so.
     quick : bool
         The cheapest setting on the coarsest mesh, whatever its error.
     cycles : int
@@ -244,45 +239,51 @@ def choose_fidelity(frequency_hz: float, *, cushion: str = "saf6060", target: fl
     'explicit'
     """
     check_range("frequency_hz", frequency_hz, 0.0, low_open=True)
-    Cushion.parse(cushion)
+    measured = table(cushion)
     check_range("target", target, 0.0, 1.0, low_open=True, high_open=True)
     check_range("cycles", cycles, 0)
     f = float(frequency_hz)
-    measured_at, settings = band(f)
-    price = lambda s: run_cost_s(s, f, STUDY_CYCLES)  # noqa: E731
+    measured_at, settings, uncertainty = measured.band(f)
+    price = lambda s: measured.run_cost_s(s, f, STUDY_CYCLES)  # noqa: E731
     if quick:
         coarsest = max(s.mesh_size_m for s in settings)
         chosen = min((s for s in settings if s.mesh_size_m == coarsest), key=price)
         why = "quick run: the cheapest measured setting on the coarsest mesh"
     else:
-        within = [s for s in settings if s.error <= target]
+        checkable = max(target, uncertainty)
+        within = [s for s in settings if s.error <= checkable]
         if not within:
             best = min(s.error for s in settings)
             raise InputError(f"target = {target!r} is not allowed: the best setting measured at "
                              f"{measured_at:g} Hz reaches {best:.2%}; must be >= {best:.4g}")
         chosen = min(within, key=price)
-        why = (f"the cheapest setting measured at {measured_at:g} Hz within {target:.1%} on the "
-               f"B amplitude ({chosen.error:.1%})")
-    return _fidelity(chosen, f, cycles, why)
+        why = (f"the cheapest setting measured at {measured_at:g} Hz within {checkable:.1%} on "
+               f"the B amplitude ({chosen.error:.1%})")
+        if checkable > target:
+            why += (f", the target {target:.1%} being below the {uncertainty:.1%} uncertainty of "
+                    "the reference there")
+    return _fidelity(measured, chosen, f, cycles, why)
 
 
-def _fidelity(s: Setting, f: float, cycles: int, why: str) -> Fidelity:
-    mesh = mesh_cost(s.mesh_size_m)
+def _fidelity(measured: CushionTable, s: Setting, f: float, cycles: int, why: str) -> Fidelity:
+    mesh = measured.mesh_cost(s.mesh_size_m)
+    own = measured.cycle_s(s, f)
     if s.integrator == "explicit":
         method = f"explicit central differences on the {1e3 * s.mesh_size_m:g} mm mesh"
-        own = _cycle_s(s, f)
-        hht = [h for h in band(f)[1] if h.integrator == "implicit"
+        hht = [h for h in measured.band(f).settings if h.integrator == "implicit"
                and h.mesh_size_m == s.mesh_size_m]
         if hht:
             best = min(hht, key=lambda h: h.cycle_s)
             versus = f"{best.cycle_s:.3g} s with {best.increments_per_cycle} HHT increments"
-        else:
+        elif math.isfinite(mesh.implicit_increment_s):
             versus = f"{mesh.cycle_s('implicit', f, 20):.3g} s with 20 HHT increments"
+        else:
+            versus = "HHT, not measured on this mesh"
     else:
         n = s.increments_per_cycle
         method = f"HHT with {n} increments a cycle on the {1e3 * s.mesh_size_m:g} mm mesh"
-        own, other = _cycle_s(s, f), mesh.cycle_s("explicit", f, None)
+        other = mesh.cycle_s("explicit", f, None)
         versus = f"{other:.3g} s explicit"
     reason = f"{method}: {why}, one {f:g} Hz cycle costing {own:.3g} s against {versus}."
     return Fidelity(s.integrator, s.mesh_size_m, s.increments_per_cycle, reason, s.error,
-                    run_cost_s(s, f, cycles))
+                    measured.run_cost_s(s, f, cycles))
