@@ -271,23 +271,25 @@ for (case, size), line in hht_lines.items():
              if n_many > n_few else " (one step measured)"))
 for case in CASES:
     runs = [p for p in measured(foam, case)["points"] if standard(p) and p["errors"].get(FIGURE, 0.0) > 0.0]
-    for integrator in ("explicit", "implicit"):
-        best = min((p for p in runs if p["integrator"] == integrator), key=lambda p: p["errors"][FIGURE],
-                   default=None)
-        if best:
-            print(f"{case:>2s} Hz: the most accurate {integrator} run measured is {best['label']}, "
-                  f"{best['errors'][FIGURE]:.2%} off")
+    for size in sorted({p["mesh_size_m"] for p in runs}, reverse=True):
+        mine = [p for p in runs if p["mesh_size_m"] == size]
+        explicit = [p["errors"][FIGURE] for p in mine if p["integrator"] == "explicit"]
+        hht = min((p for p in mine if p["integrator"] == "implicit"), key=lambda p: p["errors"][FIGURE], default=None)
+        print(f"{case:>2s} Hz, {size * 1e3:2g} mm: explicit "
+              + (f"{explicit[0]:.2%}" if explicit else "not run")
+              + ", most accurate HHT " + (f"{hht['errors'][FIGURE]:.2%} (N = {hht['increments_per_cycle']})"
+                                          if hht else "not run"))
 # -
 
 # The oscillator's errors fall as $N^{-2}$ (a second-order scheme: doubling $N$ divides them
 # by about four, as printed). Read the seat's lines against them: where a mesh's error falls
 # with $N$ about as theory says, the *time step's* error dominates and more increments buy
 # accuracy; where it hardly falls, the *mesh's* error dominates, and no time step removes it.
-# The faster the drive, the more the pressure under the IT has content faster than the drive
-# itself, which a few increments a cycle cannot follow, while central differences, with
-# hundreds of increments a cycle for stability's sake, resolve it as a by-product: compare the
-# most accurate explicit and HHT runs printed for each frequency. Accuracy has to be bought in
-# space and in time together.
+# Where it *grows* with $N$, the few-increment run was right for the wrong reason: its time
+# error cancelled part of the mesh's (section 5 comes back to this). The last lines set the
+# two integrators side by side on each mesh: where both were run and their errors are close,
+# the mesh sets the error floor, and the choice between them is one of cost alone. Accuracy
+# has to be bought in space and in time together.
 #
 # ## 4. The Pareto front of the measured runs, cushion by cushion
 #
@@ -407,13 +409,20 @@ axes[0].legend(fontsize=7, ncol=2)
 plt.suptitle("cost per cycle: lines from fidelity.table(cushion), open marks measured by the benchmark")
 plt.tight_layout()
 plt.show()
+for cushion in CUSHIONS:
+    hht20 = [(float(case), p["mesh_size_m"], p["cycle_cost_s"]) for case in CASES
+             for p in measured(cushion, case)["points"]
+             if standard(p) and p["integrator"] == "implicit" and p["increments_per_cycle"] == 20]
+    for size in sorted({h for _, h, _ in hht20}, reverse=True):
+        print(f"{cushion.label:13s} {size * 1e3:2g} mm, one HHT/20 cycle: "
+              + ", ".join(f"{f:g} Hz {cost:.3g} s" for f, h, cost in sorted(hht20) if h == size))
 # -
 
 # Measurements and table agree in kind: explicit cost falls as $1/f$, HHT's does not. They do
-# not agree in every number — compare each mark with the line of its colour (HHT's cost per
-# cycle grows with the frequency, because a more dynamic response costs more Newton
-# iterations; that is why the tables keep each HHT setting's cost *as measured at its
-# frequency*). A table of costs is a model too; the benchmark that feeds it is what keeps it
+# not agree in every number — compare each mark with the line of its colour. HHT's cost per
+# cycle is not the same at every frequency (printed): a more dynamic response, and contact
+# that opens and closes, cost more Newton iterations and cut-backs; that is why the tables
+# keep each HHT setting's cost *as measured at its frequency*. A table of costs is a model too; the benchmark that feeds it is what keeps it
 # honest.
 #
 # **Why the cushions need different settings.** The base moves as $u_y = A\sin 2\pi f t$, so
@@ -544,8 +553,8 @@ for (f, cushion), c in choices.items():
         continue
     same_mesh = [p for p in measured(cushion, f"{f:g}")["points"] if p["integrator"] == "implicit"
                  and standard(p) and math.isclose(p["mesh_size_m"], c.mesh_size_m) and FIGURE in p["errors"]]
-    if same_mesh:
-        finest_step = max(same_mesh, key=lambda p: p["increments_per_cycle"])
+    finest_step = max(same_mesh, key=lambda p: p["increments_per_cycle"], default=None)
+    if finest_step and finest_step["increments_per_cycle"] > c.increments_per_cycle:
         print(f"{cushion.label}, {f:g} Hz: chosen HHT/{c.increments_per_cycle} on {c.mesh_size_m * 1e3:g} mm, "
               f"error {c.expected_error:.1%}; the same mesh with {finest_step['increments_per_cycle']} "
               f"increments: {finest_step['errors'][FIGURE]:.1%}")
