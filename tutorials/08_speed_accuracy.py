@@ -259,6 +259,7 @@ for case in CASES:
         plt.loglog(*zip(*line), "^--", label=f"seat, {case} Hz, {size * 1e3:g} mm mesh: B amplitude")
 plt.axhline(TARGET, color="k", ls=":", label="2 % target")
 plt.xlabel("HHT increments per cycle N"); plt.ylabel("relative error"); plt.grid(alpha=0.3, which="both")
+plain_log_ticks(plt.gca().xaxis)
 plt.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))
 plt.title("HHT α = −0.05, SAF 6060: accuracy bought by increments"); plt.tight_layout()
 plt.show()
