@@ -17,26 +17,30 @@ stable and needs only the ``N`` increments a cycle that resolve the *response*. 
       = \\frac{c_e}{f\\,N\\,c_i\\,\\Delta t_{\\text{stable}}},
 
 (``c_e``, ``c_i``: CPU time of one explicit and one HHT increment, Newton iterations and
-cut-backs included), so explicit wins above ``f* = c_e/(N c_i Δt_stable)``. Measured on the
-12 mm mesh (``Δt_stable ≈ 2.7e-5 s``, ``c_e ≈ 2.3 ms``): an explicit cycle costs ``≈ 72 s/f``
-(f in Hz); an HHT cycle with ``N = 20`` costs 2.9 s at 1 Hz, where the response is
-quasi-static, and 8.6 s at 20 Hz, where inertia and contact dynamics cost Newton iterations
-and cut-backs. So ``f*`` lies between about 8 and 25 Hz, and at 0.1 Hz (500 s of simulated
-time for 50 cycles, 1.9e7 explicit increments) implicit is cheaper by three orders of
-magnitude. How fine the mesh must be depends on how dynamic the response is too: at 1 Hz
-the 30 mm mesh is within 2 % of the reference, at 20 and 50 Hz only 12 mm is. Both prices
-grow with the cycles alike, so the choice is made for the study's 50 cycles and does not
-depend on the ``cycles`` a run asks for (only the expected wall time does). An HHT cycle
-measured at the band's frequency prices the lower frequencies of its band from above.
+cut-backs included), so explicit wins above ``f* = c_e/(N c_i Δt_stable)``. Measured on SAF 6060
+on the 12 mm mesh (``Δt_stable ≈ 2.7e-5 s``, ``c_e ≈ 1.9 ms``): an explicit cycle costs ``≈ 71 s/f``
+(f in Hz); an HHT cycle with ``N = 20`` costs 2.8 s at 1 Hz, 2.7 s at 10 Hz and 3.0 s at 20 Hz.
+So ``f* ≈ 24 Hz`` there (≈ 21 Hz on the 30 mm mesh), and at 0.1 Hz (500 s of simulated time for
+50 cycles, 1.9e7 explicit increments) implicit is cheaper by three orders of magnitude. Which
+setting is cheapest *at the accuracy asked* depends on the cushion too: from about 9 Hz the
+base acceleration ``A(2πf)²`` exceeds g, and under the IT the elastic cushions' pressure then
+falls nearly to zero each cycle (Elastic 20000 loses contact there at 10 Hz), where HHT's
+Newton iterations cost more than on the foam, which stays well in contact. Both prices grow with the cycles alike, so the choice is made for the study's 50
+cycles and does not depend on the ``cycles`` a run asks for (only the expected wall time
+does). An HHT cycle measured at the band's frequency prices the lower frequencies of its band
+from above.
 
-The numbers live in :mod:`seatfem.study.fidelity_tables`, one table per cushion (the elastic
-cushions lose contact under the IT at 10 Hz and need other settings than the foam, which stays
-in contact): ``python bench/speed_accuracy_reference.py --set all --cushion all`` runs the
+The numbers live in :mod:`seatfem.study.fidelity_tables`, one table per cushion: ``python bench/speed_accuracy_reference.py --set all --cushion all`` runs the
 points (6 cycles each; the B amplitude over the last 3), ``python bench/speed_accuracy.py``
 compares them with each cushion's reference (Richardson over the three finest meshes where the
 observed order is credible, else the finest mesh) and writes
 ``bench/results/speed_accuracy.json``; ``python bench/speed_accuracy.py --fidelity-table``
-prints the tables from it. Costs are CPU seconds of one core.
+prints the tables from it (``--scale-from CODE`` rescales the costs to a later code by the
+CPU-time ratio of its control points). Costs are CPU seconds of one core. Where a reference's
+mesh sequence does not converge (the B amplitude is the largest nodal pressure in a ±10 mm
+window, and the pressure peak under the IT sharpens as the mesh is refined) its uncertainty is
+the spread of its meshes, often above 2 %; the chooser then holds a setting to that
+uncertainty, not to a target it could not check.
 """
 
 from __future__ import annotations
