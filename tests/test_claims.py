@@ -124,3 +124,20 @@ def test_check_claims_in_order_and_markdown():
 def test_every_claim_states_its_criterion(check):
     result = check({})
     assert result.claim and result.criterion and result.claim != result.criterion
+
+
+def test_cases_on_different_meshes_are_named_and_flag_the_off_target_claim():
+    runs = study(20, saf6060=dict(mises=6700.0), elastic15000=dict(mises=10000.0),
+                 elastic20000=dict(mises=10000.0))
+    for (cushion, _), s in runs.items():
+        s["inputs"] = {"mesh_size_m": 0.012, "integrator": "explicit", "increments_per_cycle": None}
+    alike = {c.number: c for c in check_claims(runs)}
+    assert "runs:" not in alike[1].ours and alike[2].note == ""
+    runs["elastic20000", 20.0]["inputs"] = {"mesh_size_m": 0.03, "integrator": "implicit",
+                                            "increments_per_cycle": 20}
+    mixed = {c.number: c for c in check_claims(runs)}
+    assert ("(runs: 20 Hz: SAF 6060 12 mm explicit, Elastic 15000 12 mm explicit, "
+            "Elastic 20000 30 mm HHT/20)") in mixed[1].ours
+    assert "different meshes" not in mixed[1].note and mixed[2].holds is True
+    assert "different meshes" in mixed[2].note and "not under the accuracy target" in mixed[2].note
+    assert "runs:" not in mixed[3].ours                  # claim 3 compares 1 Hz runs: not run here

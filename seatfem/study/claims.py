@@ -27,7 +27,7 @@ Nothing here may be tuned to make a claim hold.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Callable
 
 #: An "about X" figure holds within X / ABOUT_FACTOR … X · ABOUT_FACTOR.
@@ -239,9 +239,50 @@ CLAIMS: tuple[Callable[[Summaries], ClaimCheck], ...] = (
     low_amplitude_at_10_and_20hz, high_amplitude_at_50hz)
 
 
+#: The drive frequencies (Hz) each claim compares the cushions at.
+CLAIM_FREQUENCIES = {1: (20.0,), 2: (20.0,), 3: (1.0,), 4: (10.0, 20.0), 5: (50.0,)}
+#: Claims on a quantity that the accuracy target does not hold (von Mises near the IT).
+OFF_TARGET = {2: "the von Mises peak is not under the accuracy target and grows as the mesh "
+                 "is refined, so this compares unlike runs"}
+
+
+def _fidelity(summary: dict) -> str:
+    """``"12 mm explicit"``, ``"30 mm HHT/20"``: the mesh and integrator a case ran with."""
+    inputs = summary.get("inputs", {})
+    size, integrator = inputs.get("mesh_size_m"), inputs.get("integrator")
+    method = (f"HHT/{inputs.get('increments_per_cycle')}" if integrator == "implicit"
+              else str(integrator))
+    return f"{1e3 * size:g} mm {method}" if isinstance(size, (int, float)) else method
+
+
+def mixed_fidelities(summaries: Summaries, frequencies) -> str:
+    """``""`` when the cushions ran alike at every one of ``frequencies``, else the fidelity
+    of each, e.g. ``"20 Hz: SAF 6060 12 mm explicit, Elastic 15000 30 mm explicit, ..."``."""
+    parts = []
+    for f in frequencies:
+        ran = {c: _fidelity(summaries[c, f]) for c in (SAF, *ELASTIC) if (c, f) in summaries}
+        if len(set(ran.values())) > 1:
+            parts.append(f"{f:g} Hz: " + ", ".join(f"{LABELS[c]} {v}" for c, v in ran.items()))
+    return "; ".join(parts)
+
+
+def _with_fidelities(check: ClaimCheck, summaries: Summaries) -> ClaimCheck:
+    """``check`` with the cases' fidelities appended to ``ours`` where they differ (and to the
+    note of a claim on a quantity off the accuracy target)."""
+    mixed = mixed_fidelities(summaries, CLAIM_FREQUENCIES[check.number])
+    if not mixed or check.holds is None:
+        return check
+    note = check.note
+    if check.number in OFF_TARGET:
+        note = "; ".join(n for n in (note, f"cases on different meshes: "
+                                           f"{OFF_TARGET[check.number]}") if n)
+    return replace(check, ours=f"{check.ours} (runs: {mixed})", note=note)
+
+
 def check_claims(summaries: Summaries) -> list[ClaimCheck]:
-    """Every claim of :data:`CLAIMS` against ``summaries``, in order 1..5."""
-    return [check(summaries) for check in CLAIMS]
+    """Every claim of :data:`CLAIMS` against ``summaries``, in order 1..5; where the cushions
+    compared ran on different meshes or integrators, ``ours`` says which."""
+    return [_with_fidelities(check(summaries), summaries) for check in CLAIMS]
 
 
 def _verdict(holds: bool | None) -> str:
