@@ -179,3 +179,21 @@ def test_fig5_hottest_pixels_lie_at_the_it(tiny_study, tmp_path):
         assert np.median(gap) < 0.008, cushion
         assert gap.max() < 0.025, cushion
     assert found >= 1
+
+
+def test_the_fidelity_caption_names_the_cushions_only_where_they_differ():
+    from seatfem.study.cushions import Cushion
+    from seatfem.viz.study_runs import StudyCase, fidelity_caption
+
+    def case(cushion, f, mesh, integrator="explicit"):
+        inputs = {"integrator": integrator, "mesh_size_m": mesh, "cycles": 50,
+                  "outputs_per_cycle": 20}
+        return StudyCase(f"{cushion.value}_{f:g}hz", cushion, f, "finished", None, {"inputs": inputs})
+
+    cases = [case(c, 50.0, 0.012) for c in Cushion]
+    cases += [case(Cushion.SAF6060, 20.0, 0.012), case(Cushion.ELASTIC15000, 20.0, 0.03),
+              case(Cushion.ELASTIC20000, 20.0, 0.03, "implicit")]
+    assert fidelity_caption(cases) == (
+        "Fidelity: explicit, 12 mm mesh, 50 cycles (20 Hz SAF 6060, 50 Hz); "
+        "explicit, 30 mm mesh, 50 cycles (20 Hz Elastic 15000); "
+        "implicit HHT, 20 increments/cycle, 30 mm mesh, 50 cycles (20 Hz Elastic 20000).")

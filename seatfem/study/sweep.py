@@ -45,12 +45,12 @@ from seatfem.study.study_files import (case_rows, claim_summaries, finished_summ
 #: Where ``seatfem figures`` and the tutorials keep the study's runs (not under version control).
 FIGURES_STUDY_DIR = Path("runs") / "study"
 #: The figures' study: the paper's five frequencies (its Table 4; 30 Hz, named only in its
-#: abstract, is in ``seatfem study``'s default) at an accuracy target of 10 % on the pressure at
-#: B, which keeps ``seatfem figures`` within 15 min on two cores (``seatfem study`` defaults to
-#: all six frequencies at 2 %, about half an hour). Each case's summary says the fidelity chosen
+#: abstract, is in ``seatfem study``'s default) at the study's own 2 % target on the pressure at
+#: B (held to the reference's uncertainty where that is larger; see
+#: :func:`~seatfem.study.fidelity.choose_fidelity`). Each case's summary says the fidelity chosen
 #: and its expected error.
 FIGURES_STUDY_FREQUENCIES_HZ = (0.1, 1.0, 10.0, 20.0, 50.0)
-FIGURES_ACCURACY_TARGET = 0.1
+FIGURES_ACCURACY_TARGET = 0.02
 #: Added to a case's error when its worker process died: the usual cause in a script.
 BROKEN_POOL_HINT = (" (the worker processes are spawned and import the calling script: a script "
                     "that runs a study must guard it with `if __name__ == \"__main__\":`)")

@@ -98,12 +98,21 @@ def case_fidelity(summary: dict) -> str:
 
 
 def fidelity_caption(cases) -> str:
-    """The fidelities of ``cases``, each with the frequencies that used it."""
-    groups: dict[str, list[float]] = {}
+    """The fidelities of ``cases``, each with the frequencies (and, where not every cushion
+    at a frequency used it, the cushions) that used it."""
+    groups: dict[str, dict[float, list[Cushion]]] = {}
     for case in cases:
-        groups.setdefault(case_fidelity(case.summary), []).append(case.frequency_hz)
-    parts = [f"{text} ({', '.join(f'{f:g}' for f in sorted(set(fs)))} Hz)"
-             for text, fs in groups.items()]
+        groups.setdefault(case_fidelity(case.summary), {}).setdefault(
+            case.frequency_hz, []).append(case.cushion)
+    at = {}                                  # the cushions each frequency was run for
+    for case in cases:
+        at.setdefault(case.frequency_hz, set()).add(case.cushion)
+    parts = []
+    for text, by_frequency in groups.items():
+        items = [f"{f:g} Hz" + ("" if set(c) == at[f] else
+                                " " + "/".join(x.label for x in c))
+                 for f, c in sorted(by_frequency.items())]
+        parts.append(f"{text} ({', '.join(items)})")
     return "Fidelity: " + ("; ".join(parts) if parts else "no finished case") + "."
 
 
