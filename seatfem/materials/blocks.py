@@ -1,4 +1,4 @@
-"""Evaluate a material kernel over blocks of points.
+"""Evaluate a material kernel over blocks of points, and the memory layout of their outputs.
 
 Large batches are cut into equal blocks of about :data:`BLOCK` points (``round(n / BLOCK)``
 of them, so between ⅔ and 2 × BLOCK each: a short last block would cost a whole block's
@@ -8,6 +8,14 @@ are recycled by the allocator instead of being fresh memory pages on every call,
 the stress call 2–3× faster for the 10⁴–10⁵ points of a cushion mesh. After the first block the
 kernels write straight into the full outputs. ``bench/material_throughput.py`` reports the
 time and the page faults per call.
+
+The outputs keep the shapes of the material interface — points first, ``(..., 3, 3)`` or
+``(..., 6)`` — but are stored **component-major** (:func:`component_major_zeros`): in memory
+the points run fastest, so ``P[..., i, j]`` is one contiguous run. The plane-strain kernels
+read and write whole components (``P[..., 0, 1] = ...``), and on a point-major ``(n, 3, 3)``
+array each of those is a stride-9 walk through memory, 2–3× slower than a contiguous one
+(``bench/material_throughput.py``). The values are the same either way; only ``strides``
+differ, and ``np.ascontiguousarray`` gives the point-major copy where one is needed.
 """
 
 from __future__ import annotations
@@ -22,6 +30,26 @@ from seatfem.materials.kinematics import inverted_point
 
 #: points per block
 BLOCK = 4096
+
+
+def component_major_zeros(points: tuple[int, ...], components: tuple[int, ...]) -> np.ndarray:
+    """Zeros of shape ``points + components`` stored with the points innermost.
+
+    >>> P = component_major_zeros((5,), (3, 3))
+    >>> P.shape, P[:, 0, 1].flags.c_contiguous
+    ((5, 3, 3), True)
+    """
+    storage = np.zeros(tuple(components) + tuple(points))
+    return np.moveaxis(storage, tuple(range(len(components))),
+                       tuple(range(len(points), len(points) + len(components))))
+
+
+def _empty_like_block(result: np.ndarray, n: int) -> np.ndarray:
+    """The full output ``(n,) + result.shape[1:]`` for a block's ``result``, in its layout
+    (component-major when the block's points are innermost in memory)."""
+    if result.ndim > 1 and result.strides[0] == result.itemsize and result.shape[0] > 1:
+        return component_major_zeros((n,), result.shape[1:])
+    return np.empty((n,) + result.shape[1:])
 
 
 def _map_field(value, function):
@@ -120,8 +148,8 @@ def blockwise(kernel, F: np.ndarray, state, *args):
             raise inverted_point(error.jacobian, point) from None
         if outputs is None:
             outputs = [None if r is None else
-                       (_map_state(r, lambda x: np.empty((n,) + x.shape[1:])) if dataclasses.is_dataclass(r)
-                        else np.empty((n,) + r.shape[1:])) for r in results]
+                       (_map_state(r, lambda x: _empty_like_block(x, n)) if dataclasses.is_dataclass(r)
+                        else _empty_like_block(r, n)) for r in results]
             for out, r in zip(outputs, results):
                 if r is not None:
                     _store(out, r, block)

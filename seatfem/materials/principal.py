@@ -26,6 +26,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from seatfem.materials.blocks import component_major_zeros
+
 
 @dataclass(frozen=True)
 class PrincipalResponse:
@@ -75,7 +77,7 @@ def plane_strain_stress(kin, r: PrincipalResponse, out: np.ndarray | None = None
     DP = (r.theta[0] * (lam1 + lam2) * lam2 - tau2) / lam12
     alpha = 0.5 * (P1 + P2) / kin.Q - DP
     if out is None:
-        P = np.zeros(np.shape(lam1) + (3, 3))
+        P = component_major_zeros(np.shape(lam1), (3, 3))
     else:
         P = out
         P.fill(0.0)

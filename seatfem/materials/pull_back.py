@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from seatfem.materials.blocks import component_major_zeros
 from seatfem.materials.principal import PrincipalResponse
 
 #: Voigt order of the symmetric tensors kept in the state
@@ -31,9 +32,10 @@ def from_voigt(v: np.ndarray) -> np.ndarray:
     return S
 
 
-def _zeros(shape, out):
+def _zeros(points, components, out):
+    """Zeros ``points + components`` (component-major, see :mod:`.blocks`), or ``out`` zeroed."""
     if out is None:
-        return np.zeros(shape)
+        return component_major_zeros(points, components)
     out.fill(0.0)
     return out
 
@@ -61,7 +63,7 @@ def plane_pull_back(kin, r: PrincipalResponse, split: bool, out=(None, None)):
     w /= J
     cross = np.multiply(a, b)
     cross += c * d
-    S0 = _zeros(np.shape(J) + (6,), out[0])
+    S0 = _zeros(np.shape(J), (6,), out[0])
     _combine(DP, w, d, E, b, H, np.subtract, S0[..., 0])    # D_P + w (d E − b H)
     _combine(DP, w, a, E, c, H, np.add, S0[..., 1])         # D_P + w (a E + c H)
     S0[..., 2] = tau3
@@ -71,7 +73,7 @@ def plane_pull_back(kin, r: PrincipalResponse, split: bool, out=(None, None)):
         return S0, None
     mean = (tau1 + tau2 + tau3) * (1.0 / 3.0)
     m = mean / (J * J)
-    S_vol = _zeros(S0.shape, out[1])
+    S_vol = _zeros(np.shape(J), (6,), out[1])
     S_vol[..., 0] = m * (d * d + b * b)
     S_vol[..., 1] = m * (a * a + c * c)
     S_vol[..., 2] = mean
@@ -107,7 +109,7 @@ def push_forward(kin, S: np.ndarray, out=None) -> np.ndarray:
         return P if out is None else out
     a, b, c, d = kin.a, kin.b, kin.c, kin.d
     xx, yy, zz, xy = S[..., 0], S[..., 1], S[..., 2], S[..., 5]
-    P = _zeros(np.shape(kin.J) + (3, 3), out)
+    P = _zeros(np.shape(kin.J), (3, 3), out)
     for (i, j), (f1, s1, f2, s2) in zip(((0, 0), (0, 1), (1, 0), (1, 1)),
                                          ((a, xx, b, xy), (a, xy, b, yy), (c, xx, d, xy), (c, xy, d, yy))):
         column = P[..., i, j]                              # P_ij = F_i1 S_1j + F_i2 S_2j

@@ -29,7 +29,7 @@ import numpy as np
 
 from seatfem.errors import InputError, check_range
 from seatfem.materials.base import Material
-from seatfem.materials.blocks import blockwise, fill
+from seatfem.materials.blocks import blockwise, component_major_zeros, fill
 from seatfem.materials.hyperelastic import Hyperelastic, kinematics, stress_from_response, tangent_from_response
 from seatfem.materials.principal import dilatational_modulus
 from seatfem.materials.pull_back import (from_voigt, general_pull_back, plane_pull_back,
@@ -125,8 +125,10 @@ class Viscoelastic(Material):
     # --- the Material interface ------------------------------------------------------------
     def initial_state(self, shape):
         shape = tuple(shape)
-        return ViscoelasticState(np.zeros(shape + (6,)), None if self._merged else np.zeros(shape + (6,)),
-                                 tuple(np.zeros(shape + (6,)) for _ in self.g))
+        def zeros():
+            return component_major_zeros(shape, (6,))        # the layout the kernels write
+        return ViscoelasticState(zeros(), None if self._merged else zeros(),
+                                 tuple(zeros() for _ in self.g))
 
     def _arm_factors(self, dt: float):
         """``(a_i, γ_i)`` for the increment dt (γ → 1 as dt → 0), as Python floats; the last

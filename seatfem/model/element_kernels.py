@@ -6,8 +6,9 @@ element-major layout ``(n_el, n_en, 2)`` that axis has length 2, and the loop ov
 These kernels keep the element index last — ``(2, n_en, n_el)`` for nodal vectors and
 ``(2, n_qp, n_en, n_el)`` for gradients — so every operation is a long loop over elements (the
 contractions over nodes and components are ``np.einsum`` calls, which measured faster here than
-unrolled products or batched ``matmul`` on 2 × 4 blocks). Only F, which the material needs
-element-major, is written back as ``(n_el, n_qp, 3, 3)``. Kernels take an optional ``out``
+unrolled products or batched ``matmul`` on 2 × 4 blocks). Only F, which the material takes
+element-first, is written back as ``(n_el, n_qp, 3, 3)`` (still stored component-major, so each
+component is one contiguous copy). Kernels take an optional ``out``
 buffer so that a caller can keep its work arrays from call to call (fresh large arrays cost
 page faults).
 
@@ -20,6 +21,8 @@ Formulas (per element e and quadrature point q, J ∈ {1, 2}):
 from __future__ import annotations
 
 import numpy as np
+
+from seatfem.materials.blocks import component_major_zeros
 
 
 def component_major(a: np.ndarray) -> np.ndarray:
@@ -71,8 +74,9 @@ def element_major(F2: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
 
 
 def plane_strain_identity(n_qp: int, n_el: int) -> np.ndarray:
-    """``F = I`` as ``(n_el, n_qp, 3, 3)``, the start of :func:`element_major`'s output."""
-    F = np.zeros((n_el, n_qp, 3, 3))
+    """``F = I`` as ``(n_el, n_qp, 3, 3)``, the start of :func:`element_major`'s output, stored
+    component-major like the materials' outputs (see :mod:`seatfem.materials.blocks`)."""
+    F = component_major_zeros((n_el, n_qp), (3, 3))
     F[..., 0, 0] = F[..., 1, 1] = F[..., 2, 2] = 1.0
     return F
 
