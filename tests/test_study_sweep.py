@@ -145,7 +145,8 @@ def test_a_failing_case_is_reported_and_the_others_finish(tmp_path, monkeypatch,
     record = json.loads((tmp_path / "study.json").read_text())
     assert [c["status"] for c in record["cases"]] == ["failed", "finished"]
     assert record["cases"][0]["error"] == error
-    lines = capsys.readouterr().err.strip().splitlines()
+    first, *lines = capsys.readouterr().err.strip().splitlines()
+    assert first == "seatfem study: 2 cases to run"      # an outside executor; not auto
     assert len(lines) == 2 and all(line.startswith("seatfem study: [") for line in lines)
     assert any("[2/2]" in line for line in lines)
     assert any("FAILED saf6060_20hz" in line for line in lines)
@@ -248,3 +249,20 @@ def test_auto_cases_start_longest_expected_first_and_others_keep_their_order():
     assert sorted(ordered, key=lambda c: c.name) == sorted(cases, key=lambda c: c.name)
     assert expected == sorted(expected, reverse=True) and expected[0] > expected[-1]
     assert longest_first(cases, RunSettings(integrator="explicit")) == cases
+
+
+def test_the_progress_lines_announce_the_expected_time_and_scale_the_eta(capsys):
+    from seatfem.study.study_progress import StudyProgress
+    from seatfem.study.sweep import CaseOutcome
+
+    cases = [Case(Cushion.SAF6060, f) for f in (10.0, 20.0, 50.0)]
+    progress = StudyProgress(3, show=True)
+    progress.start(cases, [120.0, 60.0, 60.0], workers=2)
+    finished = {"pressure_B": {"amplitude_Pa": 1.0}}
+    progress.report(CaseOutcome(cases[1], "finished", finished, None, 90.0))  # 1.5x its estimate
+    progress.report(CaseOutcome(cases[2], "finished", finished, None, 90.0))
+    start, second, third = capsys.readouterr().err.strip().splitlines()
+    assert start == ("seatfem study: 3 cases to run on 2 workers; expected about 2 min 0 s (from "
+                     "the fidelity tables; cases 1 min 0 s to 2 min 0 s each, longest first)")
+    # left: the 120 s case (alone on a worker, however many there are), times 1.5
+    assert second.endswith("; ETA 3 min 0 s") and third.endswith("; ETA 3 min 0 s")

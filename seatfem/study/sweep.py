@@ -189,6 +189,7 @@ def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto
     if own:
         window = DEFAULT_WORKERS if workers is None else int(workers)
         executor = default_executor(window)
+    sweep.progress.start(waiting, [settings.expected_wall_s(c) for c in waiting], window)
     try:
         sweep.run(executor, waiting, settings, inputs, own, window)
     finally:
