@@ -39,9 +39,9 @@ def component_major_zeros(points: tuple[int, ...], components: tuple[int, ...]) 
     >>> P.shape, P[:, 0, 1].flags.c_contiguous
     ((5, 3, 3), True)
     """
+    c, p = len(components), len(points)
     storage = np.zeros(tuple(components) + tuple(points))
-    return np.moveaxis(storage, tuple(range(len(components))),
-                       tuple(range(len(points), len(points) + len(components))))
+    return storage.transpose(tuple(range(c, c + p)) + tuple(range(c)))   # (np.moveaxis is slower)
 
 
 def _empty_like_block(result: np.ndarray, n: int) -> np.ndarray:
