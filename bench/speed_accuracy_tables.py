@@ -8,8 +8,8 @@ Used by ``bench/speed_accuracy.py`` (which calls these with its analysed points)
   asked one and the reference's own uncertainty there (``target_checked``; ``target_verified``
   says whether that is the asked one), as the chooser holds it;
 * :func:`study_estimate` — the full study (3 cushions × 0.1, 1, 10, 20, 50 Hz × 50 cycles) at the
-  chosen fidelities on 2 cores, with the cases handed to the two workers in the study's own order
-  (:func:`seatfem.study.cases.study_cases`) as each worker comes free;
+  chosen fidelities on 2 cores, with the cases handed to the two workers in the order the sweep
+  uses (:func:`seatfem.study.sweep.longest_first`) as each worker comes free;
 * :func:`fidelity_tables` — the source of :mod:`seatfem.study.fidelity_tables` from the analysed
   result: per cushion, per mesh the median stable step, increment costs and the settle's cost; per
   measured frequency every standard Quad4R setting of the main code with its deviation from the
@@ -29,8 +29,8 @@ import numpy as np
 
 from seatfem.study.cushions import Cushion
 from seatfem.study.fidelity import choose_fidelity
-from seatfem.study.run_inputs import STUDY_CYCLES
-from seatfem.study.cases import study_cases
+from seatfem.study.cases import RunSettings, study_cases
+from seatfem.study.sweep import longest_first
 
 FIGURE = "steady_amplitude_B_Pa"
 #: Study frequencies (Hz) and the workers the study runs on.
@@ -82,14 +82,16 @@ def goals(cushion: str, points_by_case: dict, refs: dict, target: float) -> dict
     return out
 
 
-def study_estimate(target: float = 0.02, cores: int = CORES) -> dict:
-    """The full study at the settings ``choose_fidelity`` picks for ``target``: each case's
-    expected CPU time (settle + 50 cycles, one core), and the wall time when ``cores`` workers
-    take the cases in the study's order as each comes free."""
+def study_estimate(target: float = 0.02, cores: int = CORES,
+                   frequencies: tuple[float, ...] = STUDY_FREQUENCIES) -> dict:
+    """The study at ``frequencies`` (all cushions) at the settings ``choose_fidelity`` picks for
+    ``target``: each case's expected CPU time (settle + 50 cycles, one core), and the wall time
+    when ``cores`` workers take the cases longest first, as the sweep does, as each comes free."""
+    settings = RunSettings(accuracy_target=target)
     cases, free = [], [0.0] * cores
-    for case in study_cases(frequencies=STUDY_FREQUENCIES):
+    for case in longest_first(study_cases(frequencies=frequencies), settings):
         chosen = choose_fidelity(case.frequency_hz, cushion=case.cushion.value, target=target,
-                                 cycles=STUDY_CYCLES)
+                                 cycles=settings.cycles)
         start = heapq.heappop(free)
         heapq.heappush(free, start + chosen.expected_wall_s)
         cases.append({"cushion": case.cushion.value, "frequency_hz": case.frequency_hz,
@@ -98,11 +100,12 @@ def study_estimate(target: float = 0.02, cores: int = CORES) -> dict:
                       "expected_error": chosen.expected_error, "case_s": chosen.expected_wall_s,
                       "reason": chosen.reason})
     wall = max(free)
-    return {"cases": cases, "cpu_s": sum(c["case_s"] for c in cases), "wall_s_on_2_cores": wall,
+    return {"frequencies_hz": list(frequencies), "cases": cases,
+            "cpu_s": sum(c["case_s"] for c in cases), "wall_s_on_2_cores": wall,
             "wall_min_on_2_cores": wall / 60.0,
             "expected_error_max": max(c["expected_error"] for c in cases),
-            "note": "expected CPU s of one core per case, on an idle machine; cases taken in "
-                    "the study's order by the first free worker"}
+            "note": "expected CPU s of one core per case, on an idle machine; cases taken "
+                    "longest first (as the sweep does) by the first free worker"}
 
 
 def cost_scale(result: dict, code: str) -> dict:

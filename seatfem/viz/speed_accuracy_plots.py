@@ -29,7 +29,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
-from matplotlib.ticker import NullFormatter  # noqa: E402
+from matplotlib.ticker import FuncFormatter, NullFormatter  # noqa: E402
 
 from seatfem.study.cushions import Cushion  # noqa: E402
 from seatfem.viz.speed_accuracy_panels import (ERROR_FLOOR, CushionPanel, draw_panel,  # noqa: E402
@@ -42,7 +42,7 @@ RESULTS_DIR = Path(__file__).resolve().parents[2] / "bench" / "results"
 SIZE_PX = (1200, 800)
 SPEED_ACCURACY_COMMAND = ("python bench/speed_accuracy_reference.py --set all --cushion all && "
                           "python bench/speed_accuracy.py")
-THROUGHPUT_COMMAND = "python bench/explicit_throughput.py --repeats 3"
+THROUGHPUT_COMMAND = "python bench/explicit_throughput.py --repeats 5"
 #: Per case of ``speed_accuracy.json``: its file name, title, plotted figure and what that is.
 CASES = {"settle": ("settle", "the settle (15 s)", "settled_pressure_B_Pa",
                     "settled pressure at B"),
@@ -118,6 +118,9 @@ def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Pat
     n, us = _by_size(throughput, "us_per_element_cycle")
     _, per_inc = _by_size(throughput, "s_per_increment")
     ax.loglog(n, us, "o-", color="tab:blue", label="µs per element-cycle")
+    for x, y in zip(n, us):                                   # the values, readable off the plot
+        ax.annotate(f"{y:.2f}", (x, y), textcoords="offset points", xytext=(6, 6),
+                    color="tab:blue", fontsize=9)
     ax.axhline(0.3, color="tab:red", ls=":", label="goal 0.3 µs per element-cycle")
     ax.set_xlabel("elements (Quad4R, cushion + muscle, contact on)")
     ax.set_ylabel("µs per element-cycle")
@@ -129,6 +132,10 @@ def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Pat
     ax.legend(lines[0][0] + lines[1][0], lines[0][1] + lines[1][1], fontsize=9, loc="upper center")
     ax.set_title("Cost of one explicit central-difference increment")
     ax.grid(True, which="both", alpha=0.3)
+    plain = FuncFormatter(lambda v, _: f"{v:g}")              # 0.4, not 4 × 10⁻¹
+    for axis in (ax.xaxis, ax.yaxis, twin.yaxis):
+        axis.set_major_formatter(plain)
+        axis.set_minor_formatter(plain if axis is not ax.xaxis else NullFormatter())
     return save(fig, path, caption)
 
 
