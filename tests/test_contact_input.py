@@ -72,10 +72,15 @@ def test_deep_penetration_warns_once_with_node_time_and_step():
     node = int(contact.slave_nodes[2])
     x[node, 1] -= 0.6 * contact.element_size[2]
     with pytest.warns(PenetrationWarning, match=rf"slave node {node} .* at t = 1.5 s, step 7"):
-        contact.force(x, 0.0, contact.initial_state(), time=1.5, step=7)
+        _, trial = contact.force(x, 0.0, contact.initial_state(), time=1.5, step=7)
+    assert trial.warned == {node}
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        contact.force(x, 0.0, contact.initial_state(), time=1.6, step=8)   # not repeated
+        _, later = contact.force(x, 0.0, trial, time=1.6, step=8)   # not repeated along a history
+    assert later.warned == {node}
+    # a history that dropped that trial state (a Newton iterate, say) has not reported it yet
+    with pytest.warns(PenetrationWarning, match=rf"slave node {node} .* step 9"):
+        contact.force(x, 0.0, contact.initial_state(), time=1.7, step=9)
 
 
 def test_penetration_warning_takes_time_and_step_from_the_state_clock():

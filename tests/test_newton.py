@@ -83,3 +83,24 @@ def test_bad_solver_input():
         SuperLU(ordering="AMD")
     with pytest.raises(InputError, match="b.shape"):
         SuperLU().solve(sp.identity(3, format="csr"), np.ones(2))
+
+
+def test_only_the_warnings_at_the_returned_point_are_passed_on():
+    import warnings
+
+    def fun(x):                    # r = x³ − 8; warns wherever x > 2.5 and at the root
+        if x[0] > 2.5:
+            warnings.warn(f"trial point {x[0]:.3g}", RuntimeWarning)
+        if abs(x[0] - 2.0) < 1e-6:
+            warnings.warn("at the root", UserWarning)
+        return x**3 - 8.0, sp.csr_matrix(np.diag(3.0 * x**2))
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = newton(fun, np.array([1.0]), line_search=False)   # 1 → 3.33 → … → 2
+    assert result.converged
+    assert [str(w.message) for w in caught] == ["at the root"]
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = newton(fun, np.array([1.0]), line_search=False, max_iterations=1)
+    assert not result.converged and caught == []     # a failed solve passes none on

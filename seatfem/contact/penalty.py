@@ -85,8 +85,8 @@ class PenaltyContact:
         bounce of a node on its penalty spring in explicit runs; see
         :func:`seatfem.contact.stiffness.critical_damping`. It never pulls the surfaces together.
     warn_penetration : bool
-        Warn (:class:`PenetrationWarning`, once per node) when a penetration exceeds half the
-        slave element size.
+        Warn (:class:`PenetrationWarning`, once per node along a history: the state keeps the
+        nodes reported) when a penetration exceeds half the slave element size.
     slip_tangent : {"reversed", "consistent", "secant"}
         The friction part of :meth:`tangent` for slipping pairs (the forces, hence the
         converged solution, are the same): the consistent derivative; the secant stiffness of
@@ -155,7 +155,6 @@ class PenaltyContact:
             raise InputError(f"slip_tangent = {slip_tangent!r} is not allowed: must be "
                              "'consistent', 'secant' or 'reversed'")
         self.slip_tangent = slip_tangent
-        self._warned: set[int] = set()
 
     # -- public interface ---------------------------------------------------------------------
     def initial_state(self) -> ContactState:
@@ -224,13 +223,15 @@ class PenaltyContact:
                 self._vertex_pairs(x, dt, state, v, seg[v], at_start[v], neighbour[v], out,
                                    with_tangent)
         t_new, n_new = state.time + dt, state.increment + 1
+        warned = state.warned
         if self.warn_penetration and np.count_nonzero(out.gap < self._deep_gap):
-            warn_deep_penetration(out.gap, self.element_size, self.slave_nodes, self._warned,
-                                  t_new if time is None else time, n_new if step is None else step)
+            warned = warn_deep_penetration(out.gap, self.element_size, self.slave_nodes, warned,
+                                           t_new if time is None else time,
+                                           n_new if step is None else step)
         length, arc, _ = self.surface.arc_length(x)
         trial = ContactState(out.segment, out.stick_xi, out.slip, out.dissipation, out.status,
                              out.gap, out.normal, out.tangential, out.slave_force, length, arc,
-                             out.damping_work, t_new, n_new)
+                             out.damping_work, t_new, n_new, warned)
         f = scatter_forces(self.n_points, *out.stacked_forces())
         if not with_tangent:
             return f, None, trial

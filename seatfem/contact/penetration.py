@@ -2,6 +2,9 @@
 
 A penalty lets the surfaces overlap by ``p/ε``; past half an element that overlap is no longer
 a small modelling error but a sign of a penalty too soft for the load (or of a diverging run).
+Only states a solution keeps should warn: the contact state remembers the nodes reported, and
+:func:`seatfem.integrators.newton.newton` passes on only the warnings of its last evaluation,
+at the point it returns (its trial iterates may overlap deeply on the way).
 """
 
 from __future__ import annotations
@@ -16,20 +19,21 @@ class PenetrationWarning(UserWarning):
 
 
 def warn_deep_penetration(gap: np.ndarray, element_size: np.ndarray, slave_nodes: np.ndarray,
-                          warned: set[int], time=None, step=None) -> None:
-    """Warn once per slave node whose penetration ``−g`` exceeds half its element size.
+                          warned: frozenset, time=None, step=None) -> frozenset:
+    """Warn once per slave node whose penetration ``−g`` exceeds half its element size; return
+    ``warned`` with the nodes reported now.
 
-    ``gap``, ``element_size``, ``slave_nodes`` are ``(k,)``; ``warned`` collects the nodes already
-    reported (updated in place); ``time`` and ``step`` label the message.
+    ``gap``, ``element_size``, ``slave_nodes`` are ``(k,)``; ``warned`` are the nodes reported
+    before along the same history (a contact state keeps them); ``time`` and ``step`` label the
+    message.
     """
-    deep = np.flatnonzero(-gap > 0.5 * element_size)
-    for index in deep:
-        node = int(slave_nodes[index])
-        if node in warned:
-            continue
-        warned.add(node)
-        where = "".join([f" at t = {time:.6g} s" if time is not None else "",
-                         f", step {step}" if step is not None else ""])
+    deep = [int(slave_nodes[i]) for i in np.flatnonzero(-gap > 0.5 * element_size)]
+    new = [node for node in deep if node not in warned]
+    where = "".join([f" at t = {time:.6g} s" if time is not None else "",
+                     f", step {step}" if step is not None else ""])
+    for node in new:
+        index = int(np.flatnonzero(slave_nodes == node)[0])
         warnings.warn(f"slave node {node} penetrates the master by {-gap[index]:.3g} m, more "
                       f"than half its element size ({element_size[index]:.3g} m){where}",
                       PenetrationWarning, stacklevel=4)
+    return warned.union(new) if new else warned

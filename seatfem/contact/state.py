@@ -36,7 +36,9 @@ class ContactState:
     ``damping_work`` (k,) J accumulates the work done by the normal contact damping.
     ``time`` (s) and ``increment`` count the history: a call with increment ``dt`` from a state
     returns a trial state at ``time + dt``, ``increment + 1``, so warnings can say when they
-    happened without the caller passing the time.
+    happened without the caller passing the time. ``warned`` holds the slave nodes already
+    reported as too deep (:class:`~seatfem.contact.penetration.PenetrationWarning`) along this
+    history: a trial state that a Newton solve passes through and drops takes its nodes with it.
     """
 
     segment: np.ndarray
@@ -53,6 +55,7 @@ class ContactState:
     damping_work: np.ndarray
     time: float = 0.0
     increment: int = 0
+    warned: frozenset = frozenset()
 
     @classmethod
     def empty(cls, k: int, master_length: np.ndarray, master_arc: np.ndarray) -> "ContactState":

@@ -36,6 +36,7 @@ its last evaluation holds the state of the solution.
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -79,6 +80,36 @@ class NewtonResult:
     step_lengths: list[float] = field(default_factory=list)
     residual: np.ndarray | None = None
     reason: str = ""
+
+
+class LatestWarnings:
+    """``fun`` with the warnings of its latest call held back (:meth:`emit` passes them on).
+
+    >>> import warnings
+    >>> def fun(x):
+    ...     if x > 1.0:
+    ...         warnings.warn(f"trial point {x}")
+    ...     return x
+    >>> latest = LatestWarnings(fun)
+    >>> latest(2.0), latest(1.0), latest.caught
+    (2.0, 1.0, [])
+    """
+
+    def __init__(self, fun: Residual):
+        self.fun, self.caught = fun, []
+
+    def __call__(self, x):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            try:
+                return self.fun(x)
+            finally:
+                self.caught = list(caught)
+
+    def emit(self) -> None:
+        """Issue the held warnings again, through the caller's warning filters."""
+        for w in self.caught:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
 
 
 def _line_search(fun: Residual, x, dx, r0, first, tol, max_steps):
@@ -138,7 +169,24 @@ def newton(fun: Residual, x0: np.ndarray, *, solver: LinearSolver | None = None,
     -------
     NewtonResult
         Never raises for non-convergence: check ``converged`` (the static solver cuts back).
+
+    Warnings that ``fun`` issues are held back and, when the solve converges, only those of its
+    last call — at the returned ``x`` — are passed on: the trial points on the way are not the
+    solution (a contact may overlap deeply at one of them). A solve that does not converge
+    passes none on; its caller cuts back or fails. (``warnings.catch_warnings`` is not
+    thread-safe: two solves in threads of one process may lose warnings.)
     """
+    latest = LatestWarnings(fun)
+    result = _iterate(latest, x0, solver, force_tol, force_atol, energy_tol, reference_force,
+                      max_iterations, line_search, line_search_tol, max_line_search)
+    if result.converged:
+        latest.emit()
+    return result
+
+
+def _iterate(fun, x0, solver, force_tol, force_atol, energy_tol, reference_force,
+             max_iterations, line_search, line_search_tol, max_line_search) -> NewtonResult:
+    """The iterations of :func:`newton` (its parameters, in order)."""
     solver = SuperLU() if solver is None else solver
     x = np.array(x0, dtype=float)
     r, J = fun(x)
