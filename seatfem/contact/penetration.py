@@ -27,13 +27,15 @@ def warn_deep_penetration(gap: np.ndarray, element_size: np.ndarray, slave_nodes
     before along the same history (a contact state keeps them); ``time`` and ``step`` label the
     message.
     """
-    deep = [int(slave_nodes[i]) for i in np.flatnonzero(-gap > 0.5 * element_size)]
-    new = [node for node in deep if node not in warned]
     where = "".join([f" at t = {time:.6g} s" if time is not None else "",
                      f", step {step}" if step is not None else ""])
-    for node in new:
-        index = int(np.flatnonzero(slave_nodes == node)[0])
+    reported = set()
+    for index in np.flatnonzero(-gap > 0.5 * element_size):
+        node = int(slave_nodes[index])
+        if node in warned:
+            continue
+        reported.add(node)
         warnings.warn(f"slave node {node} penetrates the master by {-gap[index]:.3g} m, more "
                       f"than half its element size ({element_size[index]:.3g} m){where}",
                       PenetrationWarning, stacklevel=4)
-    return warned.union(new) if new else warned
+    return warned | reported if reported else warned

@@ -13,8 +13,8 @@ The outputs keep the shapes of the material interface — points first, ``(..., 
 ``(..., 6)`` — but are stored **component-major** (:func:`component_major_zeros`): in memory
 the points run fastest, so ``P[..., i, j]`` is one contiguous run. The plane-strain kernels
 read and write whole components (``P[..., 0, 1] = ...``), and on a point-major ``(n, 3, 3)``
-array each of those is a stride-9 walk through memory, 2–3× slower than a contiguous one
-(``bench/material_throughput.py``). The values are the same either way; only ``strides``
+array each of those is a stride-9 walk through memory (the push-forward of 5k points ran 2.5×
+slower that way). The values are the same either way; only ``strides``
 differ, and ``np.ascontiguousarray`` gives the point-major copy where one is needed.
 """
 

@@ -67,7 +67,7 @@ class StudyProgress:
                      f"{duration_text(max(expected))} each, longest first)")
         print(line, file=sys.stderr, flush=True)
 
-    def _eta(self, outcome) -> str:
+    def _eta(self) -> str:
         left = self.total - self.done
         if not left or not self.ran:
             return ""
@@ -96,5 +96,5 @@ class StudyProgress:
             amplitude = (outcome.summary or {}).get("pressure_B", {}).get("amplitude_Pa")
             b = f"B amplitude {amplitude:.4g} Pa" if amplitude is not None else "no vibration"
             what = f"{'resumed' if outcome.resumed else 'finished'} {name} in {wall}: {b}"
-        print(f"seatfem study: [{self.done}/{self.total}] {what}{self._eta(outcome)}",
+        print(f"seatfem study: [{self.done}/{self.total}] {what}{self._eta()}",
               file=sys.stderr, flush=True)
