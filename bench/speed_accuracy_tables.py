@@ -89,7 +89,9 @@ def study_estimate(target: float = 0.02, cores: int = CORES,
     when ``cores`` workers take the cases longest first, as the sweep does, as each comes free."""
     settings = RunSettings(accuracy_target=target)
     cases, free = [], [0.0] * cores
-    for case in longest_first(study_cases(frequencies=frequencies), settings):
+    all_cases = study_cases(frequencies=frequencies)
+    expected = {case: settings.expected_wall_s(case) for case in all_cases}
+    for case in longest_first(all_cases, expected):
         chosen = choose_fidelity(case.frequency_hz, cushion=case.cushion.value, target=target,
                                  cycles=settings.cycles)
         start = heapq.heappop(free)

@@ -244,11 +244,12 @@ def test_auto_cases_start_longest_expected_first_and_others_keep_their_order():
     from seatfem.study.sweep import longest_first
     cases = study_cases(frequencies=(0.1, 10.0, 50.0))
     auto = RunSettings()
-    ordered = longest_first(cases, auto)
+    ordered = longest_first(cases, {c: auto.expected_wall_s(c) for c in cases})
     expected = [auto.expected_wall_s(c) for c in ordered]
     assert sorted(ordered, key=lambda c: c.name) == sorted(cases, key=lambda c: c.name)
     assert expected == sorted(expected, reverse=True) and expected[0] > expected[-1]
-    assert longest_first(cases, RunSettings(integrator="explicit")) == cases
+    explicit = RunSettings(integrator="explicit")
+    assert longest_first(cases, {c: explicit.expected_wall_s(c) for c in cases}) == cases
 
 
 def test_the_progress_lines_announce_the_expected_time_and_scale_the_eta(capsys):

@@ -111,13 +111,13 @@ def run_one_case(case: Case, settings: RunSettings, case_dir: str | Path,
                        clock.perf_counter() - started, result.resumed)
 
 
-def longest_first(cases: list[Case], settings: RunSettings) -> list[Case]:
-    """``cases`` by decreasing expected wall time when every case has one (``"auto"``), else
-    as given."""
-    expected = [settings.expected_wall_s(case) for case in cases]
-    if any(e is None for e in expected):
+def longest_first(cases: list[Case], expected: dict) -> list[Case]:
+    """``cases`` by decreasing ``expected[case]`` wall time when every case has one
+    (:meth:`RunSettings.expected_wall_s`, known for ``"auto"``), else as given."""
+    times = [expected[case] for case in cases]
+    if any(e is None for e in times):
         return cases
-    return [c for _, c in sorted(zip(expected, cases), key=lambda pair: -pair[0])]
+    return [c for _, c in sorted(zip(times, cases), key=lambda pair: -pair[0])]
 
 
 def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto",
@@ -182,14 +182,15 @@ def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto
         summary = finished_summary(out / case.name, inputs[case])
         if summary is not None:
             sweep.end(CaseOutcome(case, "skipped", summary, None, 0.0))
-    waiting = longest_first([c for c in cases if c not in sweep.outcomes], settings)
+    expected = {c: settings.expected_wall_s(c) for c in cases if c not in sweep.outcomes}
+    waiting = longest_first(list(expected), expected)
     sweep.write()
     own = executor is None and bool(waiting)
     window = None
     if own:
         window = DEFAULT_WORKERS if workers is None else int(workers)
         executor = default_executor(window)
-    sweep.progress.start(waiting, [settings.expected_wall_s(c) for c in waiting], window)
+    sweep.progress.start(waiting, [expected[c] for c in waiting], window)
     try:
         sweep.run(executor, waiting, settings, inputs, own, window)
     finally:
