@@ -164,6 +164,55 @@ plt.show()
 # steps come from the vibrating runs, where the cushion is squeezed and released, and may sit
 # a little off the settled ones.
 #
+# ### The same array in two memory orders
+#
+# Most of an increment is whole-array numpy operations on a few thousand points each, and numpy
+# runs every one of them as a loop over memory. The material kernels read and write whole
+# *components* — the push-forward $P = F S$ writes $P_{00}, P_{01}, P_{10}, P_{11}$ one after the
+# other — and in a point-major `(n, 3, 3)` array one component is every ninth number in memory.
+# seatfem's materials therefore store their `(n, 3, 3)` and `(n, 6)` arrays **component-major**
+# (`seatfem.materials.blocks.component_major_zeros`): the same shape and values, other
+# `strides`, so that `P[:, 0, 1]` is one contiguous run. The cell below writes four components
+# both ways.
+
+# +
+from seatfem.materials.blocks import component_major_zeros
+
+n_points = 5000
+rng = np.random.default_rng(8)
+a, b = rng.random(n_points), rng.random(n_points)
+
+
+def write_components(P):
+    """Four whole components, as the push-forward writes them."""
+    for i in range(2):
+        for j in range(2):
+            np.multiply(a, b, out=P[:, i, j])
+    return P
+
+
+layouts = {"point-major": np.zeros((n_points, 3, 3)),
+           "component-major": component_major_zeros((n_points,), (3, 3))}
+seconds = {}
+for name, P in layouts.items():
+    samples = []
+    for _ in range(200):
+        t0 = time.perf_counter()
+        write_components(P)
+        samples.append(time.perf_counter() - t0)
+    seconds[name] = float(np.median(samples))
+    print(f"{name:15s}: shape {P.shape}, strides {P.strides} bytes, "
+          f"P[:, 0, 1] contiguous: {P[:, 0, 1].flags.c_contiguous}, {seconds[name] * 1e6:.1f} µs")
+print(f"point-major takes {seconds['point-major'] / seconds['component-major']:.1f}× as long here")
+same = np.array_equal(*layouts.values())
+assert same        # the layout changes where the numbers live, never what they are
+# -
+
+# The ratio depends on the machine (on the one that wrote this, about 2.5× for the real
+# push-forward at 5k points); the values are bit-identical, so the change of layout cost the
+# explicit increment nothing in accuracy and saved about 17 % of it at 10k elements and 7 % at 50k
+# (`bench/results/explicit_throughput.json`, "layout_change_ab").
+#
 # ## 2. What limits the stable step in the seat
 #
 # Every element has its own limit $\Delta t_e = L_e/c_d$ with the current dilatational wave
