@@ -101,11 +101,10 @@ def fidelity_caption(cases) -> str:
     """The fidelities of ``cases``, each with the frequencies (and, where not every cushion
     at a frequency used it, the cushions) that used it."""
     groups: dict[str, dict[float, list[Cushion]]] = {}
+    at: dict[float, set[Cushion]] = {}          # the cushions each frequency was run for
     for case in cases:
         groups.setdefault(case_fidelity(case.summary), {}).setdefault(
             case.frequency_hz, []).append(case.cushion)
-    at = {}                                  # the cushions each frequency was run for
-    for case in cases:
         at.setdefault(case.frequency_hz, set()).add(case.cushion)
     parts = []
     for text, by_frequency in groups.items():
