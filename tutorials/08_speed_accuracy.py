@@ -210,7 +210,7 @@ assert same        # the layout changes where the numbers live, never what they 
 
 # The ratio depends on the machine (on the one that wrote this, about 2.5× for the real
 # push-forward at 5k points); the values are bit-identical, so the change of layout cost the
-# explicit increment nothing in accuracy and saved about 17 % of it at 10k elements and 7 % at 50k
+# explicit increment nothing in accuracy and saved 8-17 % of it at 10k elements and 6-7 % at 50k (two A/B runs)
 # (`bench/results/explicit_throughput.json`, "layout_change_ab").
 #
 # ## 2. What limits the stable step in the seat
