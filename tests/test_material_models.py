@@ -70,7 +70,8 @@ def test_blockwise_evaluation_equals_one_block(material, monkeypatch):
     state = material.initial_state(F.shape[:2])
     one = material.first_piola_kirchhoff(F, state, 1e-3)
     one_tangent = material.stress_and_tangent(F, state, 1e-3)
-    monkeypatch.setattr(blocks, "BLOCK", 7)
+    monkeypatch.setattr(blocks, "STRESS_BLOCK", 7)
+    monkeypatch.setattr(blocks, "TANGENT_BLOCK", 7)
     blocked = material.first_piola_kirchhoff(F, state, 1e-3)
     blocked_tangent = material.stress_and_tangent(F, state, 1e-3)
     # the batch with a 3D point takes the eigen route everywhere, the blocks only where needed:
@@ -83,7 +84,7 @@ def test_blockwise_evaluation_equals_one_block(material, monkeypatch):
 
 
 def test_inverted_point_is_named_with_its_index(monkeypatch):
-    monkeypatch.setattr(blocks, "BLOCK", 4)
+    monkeypatch.setattr(blocks, "STRESS_BLOCK", 4)
     F = np.tile(np.eye(3), (6, 2, 1, 1))
     F[4, 1, 0, 0] = -0.5
     with pytest.raises(NumericalFailure, match=r"point \(4, 1\)") as error:

@@ -1,13 +1,26 @@
 """Evaluate a material kernel over blocks of points, and the memory layout of their outputs.
 
-Large batches are cut into equal blocks of about :data:`BLOCK` points (``round(n / BLOCK)``
-of them, so between ⅔ and 2 × BLOCK each: a short last block would cost a whole block's
-Python overhead for a few points, and 5,000 points run as one block, not as 4,096 + 904). Each block's temporaries (a few
-dozen arrays of ``BLOCK`` floats, or ``BLOCK × 6`` for symmetric tensors) then stay in cache and
-are recycled by the allocator instead of being fresh memory pages on every call, which makes
-the stress call 2–3× faster for the 10⁴–10⁵ points of a cushion mesh. After the first block the
-kernels write straight into the full outputs. ``bench/material_throughput.py`` reports the
-time and the page faults per call.
+A batch can be cut into equal blocks of about ``block`` points (``round(n / block)`` of them,
+so between ⅔ and 2 × block each: a short last block would cost a whole block's Python overhead
+for a few points, and 5,000 points run as one block, not as 4,096 + 904). Blocks trade the
+fixed cost of every numpy call, paid once per block, against the size of the temporaries. The
+two kinds of call sit on either side of that trade (measured on a 2-core AMD EPYC VM with
+1 MB of L2 a core; the results are bit-identical for every block size):
+
+* the stress and the wave modulus (:data:`STRESS_BLOCK`, one block): the explicit step's hot
+  path. With one block instead of 4096-point blocks the explicit increment of two bodies of 25k
+  points each (50k elements) took ×0.87 the time, and of 50k points each ×0.89
+  (``bench/explicit_ab.py``, five alternating rounds; other runs gave ×0.64–0.96 and
+  ×0.73–0.81), with no page faults either way: a run's heap is warm;
+* the stress with its tangent (:data:`TANGENT_BLOCK` = 4096 points): 81 values a point for the
+  tangent alone; blocks ran it 1.1–1.2× faster than one block at 25k points.
+
+A heap that keeps being trimmed changes the picture: repeated lone calls whose results are
+dropped at once got fresh pages for their outputs every time (thousands of page faults a
+call), and there 4096-point blocks made a 50k-point stress call 1.5× faster than one block;
+on a warm heap one block was faster there too (``bench/material_throughput.py`` reports the
+time and the page faults per call). After the first block the kernels write straight into
+the full outputs.
 
 The outputs keep the shapes of the material interface — points first, ``(..., 3, 3)`` or
 ``(..., 6)`` — but are stored **component-major** (:func:`component_major_zeros`): in memory
@@ -28,8 +41,10 @@ import numpy as np
 from seatfem.errors import NumericalFailure
 from seatfem.materials.kinematics import inverted_point
 
-#: points per block
-BLOCK = 4096
+#: points per block of the stress and wave-modulus calls; None: one block (see the module docstring)
+STRESS_BLOCK: int | None = None
+#: points per block of the stress-and-tangent calls
+TANGENT_BLOCK: int | None = 4096
 
 
 def component_major_zeros(points: tuple[int, ...], components: tuple[int, ...]) -> np.ndarray:
@@ -101,18 +116,20 @@ def _view(output, block):
     return output[block]
 
 
-def block_bounds(n: int) -> list[int]:
-    """Boundaries ``[0, …, n]`` of ``max(1, round(n / BLOCK))`` blocks of (nearly) equal size.
+def block_bounds(n: int, block: int | None) -> list[int]:
+    """Boundaries ``[0, …, n]`` of ``max(1, round(n / block))`` blocks of (nearly) equal size
+    (one block when ``block`` is None).
 
-    >>> block_bounds(5000), block_bounds(3 * BLOCK)[1] == BLOCK
-    ([0, 5000], True)
+    >>> block_bounds(5000, 4096), block_bounds(3 * 4096, 4096)[1], block_bounds(10**6, None)
+    ([0, 5000], 4096, [0, 1000000])
     """
-    count = max(1, round(n / BLOCK))
+    count = 1 if block is None else max(1, round(n / block))
     return [n * k // count for k in range(count + 1)]
 
 
-def blockwise(kernel, F: np.ndarray, state, *args):
-    """Run ``kernel(F_block, state_block, *args, out=None) -> tuple of outputs`` over blocks of points.
+def blockwise(kernel, F: np.ndarray, state, *args, block: int | None):
+    """Run ``kernel(F_block, state_block, *args, out=None) -> tuple of outputs`` over blocks of
+    about ``block`` points (:func:`block_bounds`; :data:`STRESS_BLOCK` or :data:`TANGENT_BLOCK`).
 
     The first block allocates the full outputs; later blocks receive views of them as ``out``
     and write their results there (a kernel that cannot, copies with :func:`fill`).
@@ -130,7 +147,7 @@ def blockwise(kernel, F: np.ndarray, state, *args):
     """
     shape = F.shape[:-2]
     n = math.prod(shape)
-    bounds = block_bounds(n)
+    bounds = block_bounds(n, block)
     if len(bounds) == 2:
         return kernel(F, state, *args)
     flat_F = F.reshape((n, 3, 3))

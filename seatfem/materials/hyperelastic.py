@@ -12,6 +12,7 @@ from abc import abstractmethod
 import numpy as np
 
 from seatfem.materials.base import Material
+from seatfem.materials import blocks
 from seatfem.materials.blocks import blockwise, fill
 from seatfem.materials.kinematics import PAIRS, GeneralKinematics, PlaneStrainKinematics, is_plane_strain
 from seatfem.materials.principal import (PrincipalResponse, dilatational_modulus, general_stress,
@@ -79,10 +80,10 @@ class Hyperelastic(Material):
         return results if out is None else fill(out, results)
 
     def first_piola_kirchhoff(self, F, state=None, dt=0.0):
-        return blockwise(self._stress_kernel, F, None, dt)
+        return blockwise(self._stress_kernel, F, None, dt, block=blocks.STRESS_BLOCK)
 
     def stress_and_tangent(self, F, state=None, dt=0.0):
-        return blockwise(self._tangent_kernel, F, None, dt)
+        return blockwise(self._tangent_kernel, F, None, dt, block=blocks.TANGENT_BLOCK)
 
     def wave_response(self, kin, full: bool = False) -> PrincipalResponse:
         """τ_a and (at least) the diagonal of ∂τ_a/∂e_b: all the dilatational modulus needs;
@@ -95,7 +96,7 @@ class Hyperelastic(Material):
         return results if out is None else fill(out, results)
 
     def dilatational_modulus(self, F, state=None):
-        return blockwise(self._modulus_kernel, F, None)[0]
+        return blockwise(self._modulus_kernel, F, None, block=blocks.STRESS_BLOCK)[0]
 
     def strain_energy(self, F: np.ndarray) -> np.ndarray:
         """Strain energy density W(F) in J/m³, shape (...)."""

@@ -29,6 +29,7 @@ import numpy as np
 
 from seatfem.errors import InputError, check_range
 from seatfem.materials.base import Material
+from seatfem.materials import blocks
 from seatfem.materials.blocks import blockwise, component_major_zeros, fill
 from seatfem.materials.hyperelastic import Hyperelastic, kinematics, stress_from_response, tangent_from_response
 from seatfem.materials.principal import dilatational_modulus
@@ -203,10 +204,10 @@ class Viscoelastic(Material):
         return P, A, new_state
 
     def first_piola_kirchhoff(self, F, state=None, dt=0.0):
-        return blockwise(self._kernel, F, state, dt, False)
+        return blockwise(self._kernel, F, state, dt, False, block=blocks.STRESS_BLOCK)
 
     def stress_and_tangent(self, F, state=None, dt=0.0):
-        return blockwise(self._kernel, F, state, dt, True)
+        return blockwise(self._kernel, F, state, dt, True, block=blocks.TANGENT_BLOCK)
 
     def _modulus_kernel(self, F, state, out=None):
         factors = self.instantaneous_factors        # unequal factors need every ∂τ_a/∂e_b
@@ -215,4 +216,4 @@ class Viscoelastic(Material):
         return results if out is None else fill(out, results)
 
     def dilatational_modulus(self, F, state=None):
-        return blockwise(self._modulus_kernel, F, None)[0]
+        return blockwise(self._modulus_kernel, F, None, block=blocks.STRESS_BLOCK)[0]
