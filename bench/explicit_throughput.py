@@ -218,13 +218,20 @@ def settle_into_contact(model, integrator, start, dt: float, chunk: int = 100,
     raise RuntimeError(f"no contact after {max_chunks * chunk} settling increments")
 
 
-def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
+def settled_model(n_elements: int):
+    """``(model, integrator, start, settled, dt)``: :func:`build`'s model of ``n_elements``, the
+    ``CentralDifference`` (stable step re-estimated every 100 increments) that settles it into
+    contact, its initial and settled states, and the step (safety factor × the stable step)."""
     model = build(n_elements)
-    n_el = sum(b.n_elements for b in model.bodies)
     start = initial_state(model)
     dt = CentralDifference().safety_factor * model.stable_time_step(start.q, start.system_state)
     cd = CentralDifference(reestimate_every=100)
-    settled = settle_into_contact(model, cd, start, dt)
+    return model, cd, start, settle_into_contact(model, cd, start, dt), dt
+
+
+def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
+    model, cd, start, settled, dt = settled_model(n_elements)
+    n_el = sum(b.n_elements for b in model.bodies)
     samples, cpu_samples, shares = [], [], []
     for _ in range(repeats):   # the difference of two run lengths removes the start-up cost
         t0, c0 = time.perf_counter(), time.process_time()
