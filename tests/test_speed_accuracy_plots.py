@@ -72,7 +72,8 @@ def results(tmp_path, data):
     (folder / "speed_accuracy.json").write_text(json.dumps(data))
     throughput = {"growth_exponent": 0.85, "us_per_element_cycle_n1000": 1.2,
                   "us_per_element_cycle_n10000": 0.4, "s_per_increment_n1000": 1.2e-3,
-                  "s_per_increment_n10000": 4e-3}
+                  "s_per_increment_n10000": 4e-3,
+                  "repeat_runs": {"us_per_element_cycle": {"1000": [1.1, 1.3], "10000": [0.38, 0.45]}}}
     (folder / "explicit_throughput.json").write_text(json.dumps(throughput))
     return folder
 

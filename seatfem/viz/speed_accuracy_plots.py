@@ -112,12 +112,26 @@ def _by_size(throughput: dict, key: str) -> tuple[np.ndarray, np.ndarray]:
 
 def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Path:
     """µs per element-cycle and ms per increment against the element count (log–log), with
-    the 0.3 µs goal and the fitted growth exponent."""
+    the 0.3 µs goal and the fitted growth exponent. Where the record has ``repeat_runs``
+    (``{"us_per_element_cycle": {n: [one value per run]}}``), the lines are the medians of
+    those runs (the exponent fitted to them) and a bar spans each size's range."""
     fig = new_figure(SIZE_PX)
     ax = fig.add_subplot()
     n, us = _by_size(throughput, "us_per_element_cycle")
     _, per_inc = _by_size(throughput, "s_per_increment")
-    ax.loglog(n, us, "o-", color="tab:blue", label="µs per element-cycle")
+    exponent, label = throughput.get("growth_exponent", float("nan")), "µs per element-cycle"
+    repeats = throughput.get("repeat_runs", {}).get("us_per_element_cycle", {})
+    if repeats:
+        sizes = sorted(repeats, key=int)
+        n = np.array([int(k) for k in sizes], float)
+        us = np.array([np.median(repeats[k]) for k in sizes])
+        per_inc = 1e-6 * us * n
+        exponent = float(np.polyfit(np.log(n), np.log(per_inc), 1)[0])
+        label = f"µs per element-cycle, median of {len(repeats[sizes[0]])} runs"
+    ax.loglog(n, us, "o-", color="tab:blue", label=label)
+    if repeats:
+        ax.vlines(n, [min(repeats[k]) for k in sizes], [max(repeats[k]) for k in sizes],
+                  color="tab:blue", alpha=0.3, lw=7, label="the range of those runs")
     for x, y in zip(n, us):                                   # the values, readable off the plot
         ax.annotate(f"{y:.2f}", (x, y), textcoords="offset points", xytext=(6, 6),
                     color="tab:blue", fontsize=9)
@@ -126,7 +140,7 @@ def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Pat
     ax.set_ylabel("µs per element-cycle")
     twin = ax.twinx()
     twin.loglog(n, 1e3 * per_inc, "s--", color="tab:orange",
-                label=f"ms per increment (∝ n^{throughput.get('growth_exponent', float('nan')):.2f})")
+                label=f"ms per increment (∝ n^{exponent:.2f})")
     twin.set_ylabel("ms per increment")
     lines = ax.get_legend_handles_labels(), twin.get_legend_handles_labels()
     ax.legend(lines[0][0] + lines[1][0], lines[0][1] + lines[1][1], fontsize=9, loc="upper center")
@@ -252,7 +266,9 @@ def speed_accuracy_figures(out: Path, quick: bool = False,
         info = json.loads(throughput.read_text())
         written.append(explicit_cost_figure(
             info, out / "explicit_cost.png",
-            f"Data: `{THROUGHPUT_COMMAND}` (bench/results/explicit_throughput.json, code "
+            f"Data: `{info.get('command', THROUGHPUT_COMMAND)}` (bench/results/explicit_throughput.json, code "
             f"{info.get('code', '?')}, load average {_number(info.get('load_average_1min'))}); "
-            "pure numpy, one core, median of the repeats."))
+            "pure numpy, one core, median of the repeats"
+            + ("; lines: the median of runs of the same code back to back, bars: their range."
+               if "repeat_runs" in info else ".")))
     return written
