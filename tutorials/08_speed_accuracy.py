@@ -213,6 +213,15 @@ assert same        # the layout changes where the numbers live, never what they 
 # explicit increment nothing in accuracy and saved 8-17 % of it at 10k elements and 6-7 % at 50k (two A/B runs)
 # (`bench/results/explicit_throughput.json`, "layout_change_ab").
 #
+# A second choice of the same kind: how many points a material call takes at once. Cutting a
+# batch into blocks keeps each temporary small enough for the cache, but every numpy call then
+# runs once per block, and its fixed cost (about a microsecond) is paid that many times. Which
+# side wins was measured, not guessed: the stress call of the explicit step runs as one block
+# (4096-point blocks made the increment of 50k elements 1.1-1.6× slower, three A/B runs), while
+# the stress with its tangent — 81 numbers a point for the tangent alone — keeps 4096-point
+# blocks (1.1-1.2× faster than one block). Again the numbers are bit-identical either way
+# (`seatfem.materials.blocks`; "block_change_ab" in the same JSON).
+#
 # ## 2. What limits the stable step in the seat
 #
 # Every element has its own limit $\Delta t_e = L_e/c_d$ with the current dilatational wave
