@@ -11,8 +11,8 @@ from abc import abstractmethod
 
 import numpy as np
 
-from seatfem.materials.base import Material
 from seatfem.materials import blocks
+from seatfem.materials.base import Material
 from seatfem.materials.blocks import blockwise, fill
 from seatfem.materials.kinematics import PAIRS, GeneralKinematics, PlaneStrainKinematics, is_plane_strain
 from seatfem.materials.principal import (PrincipalResponse, dilatational_modulus, general_stress,

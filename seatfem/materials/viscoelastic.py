@@ -28,8 +28,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from seatfem.errors import InputError, check_range
-from seatfem.materials.base import Material
 from seatfem.materials import blocks
+from seatfem.materials.base import Material
 from seatfem.materials.blocks import blockwise, component_major_zeros, fill
 from seatfem.materials.hyperelastic import Hyperelastic, kinematics, stress_from_response, tangent_from_response
 from seatfem.materials.principal import dilatational_modulus

@@ -120,18 +120,18 @@ def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Pat
     n, us = _by_size(throughput, "us_per_element_cycle")
     _, per_inc = _by_size(throughput, "s_per_increment")
     exponent, label = throughput.get("growth_exponent", float("nan")), "µs per element-cycle"
-    repeats = throughput.get("repeat_runs", {}).get("us_per_element_cycle", {})
+    repeats, ranges = throughput.get("repeat_runs", {}).get("us_per_element_cycle", {}), None
     if repeats:
         sizes = sorted(repeats, key=int)
         n = np.array([int(k) for k in sizes], float)
         us = np.array([np.median(repeats[k]) for k in sizes])
+        ranges = [min(repeats[k]) for k in sizes], [max(repeats[k]) for k in sizes]
         per_inc = 1e-6 * us * n
         exponent = float(np.polyfit(np.log(n), np.log(per_inc), 1)[0])
         label = f"µs per element-cycle, median of {len(repeats[sizes[0]])} runs"
     ax.loglog(n, us, "o-", color="tab:blue", label=label)
-    if repeats:
-        ax.vlines(n, [min(repeats[k]) for k in sizes], [max(repeats[k]) for k in sizes],
-                  color="tab:blue", alpha=0.3, lw=7, label="the range of those runs")
+    if ranges is not None:
+        ax.vlines(n, *ranges, color="tab:blue", alpha=0.3, lw=7, label="the range of those runs")
     for x, y in zip(n, us):                                   # the values, readable off the plot
         ax.annotate(f"{y:.2f}", (x, y), textcoords="offset points", xytext=(6, 6),
                     color="tab:blue", fontsize=9)
