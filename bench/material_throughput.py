@@ -6,7 +6,12 @@ dilatational (wave) modulus that the explicit step and the bulk viscosity call e
 Each figure is the median of several repeats, wall time (``time.perf_counter``) and CPU time
 (``time.process_time``); the last line is one JSON object with all figures and the load average.
 
-Run: ``python bench/material_throughput.py [--points 50000] [--repeats 7] [--tuned-malloc]``
+Run: ``python bench/material_throughput.py [--points 50000] [--repeats 7] [--tuned-malloc]
+[--stress-block N] [--tangent-block N]``
+
+``--stress-block`` and ``--tangent-block`` set the points per block of the stress (and wave
+modulus) and of the stress-and-tangent calls (:mod:`seatfem.materials.blocks`; 0: one block)
+instead of the defaults, so that block sizes can be compared; the JSON records them.
 
 ``--tuned-malloc`` raises glibc's mmap and trim thresholds (``mallopt``) before anything is
 timed, so that large numpy arrays reuse memory instead of fresh pages. With the default
@@ -26,7 +31,7 @@ import time
 
 import numpy as np
 
-from seatfem.materials import elastic15000, elastic20000, muscle, muscle_polynomial, saf6060, saf6060_foam
+from seatfem.materials import blocks, elastic15000, elastic20000, muscle, muscle_polynomial, saf6060, saf6060_foam
 
 
 def deformation_gradients(n_points: int, plane: bool, seed: int = 0) -> np.ndarray:
@@ -76,12 +81,19 @@ def main() -> dict:
     parser.add_argument("--points", type=int, default=50_000)
     parser.add_argument("--repeats", type=int, default=7)
     parser.add_argument("--tuned-malloc", action="store_true")
+    parser.add_argument("--stress-block", type=int, default=None)
+    parser.add_argument("--tangent-block", type=int, default=None)
     args = parser.parse_args()
     if args.tuned_malloc:
         tune_malloc()
+    if args.stress_block is not None:
+        blocks.STRESS_BLOCK = args.stress_block or None
+    if args.tangent_block is not None:
+        blocks.TANGENT_BLOCK = args.tangent_block or None
     materials = {"saf6060": saf6060(), "saf6060_no_prony": saf6060_foam(), "elastic15000": elastic15000(),
                  "elastic20000": elastic20000(), "muscle": muscle(), "muscle_no_prony": muscle_polynomial()}
-    figures = {"points": args.points, "tuned_malloc": bool(args.tuned_malloc)}
+    figures = {"points": args.points, "tuned_malloc": bool(args.tuned_malloc),
+               "stress_block": blocks.STRESS_BLOCK, "tangent_block": blocks.TANGENT_BLOCK}
     # cold allocator: the first calls of a process touch fresh pages for their outputs
     F = deformation_gradients(args.points, True)
     first = materials["saf6060"]

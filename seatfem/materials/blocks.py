@@ -13,14 +13,15 @@ two kinds of call sit on either side of that trade (measured on a 2-core AMD EPY
   (``bench/explicit_ab.py``, five alternating rounds; other runs gave ×0.64–0.96 and
   ×0.73–0.81), with no page faults either way: a run's heap is warm;
 * the stress with its tangent (:data:`TANGENT_BLOCK` = 4096 points): 81 values a point for the
-  tangent alone; blocks ran it 1.1–1.2× faster than one block at 25k points.
+  tangent alone. At 50k points one block took 1.15–1.6× as long as 4096-point blocks for each of
+  the six plane-strain presets (``bench/material_throughput.py --tangent-block 0`` against the
+  default, run one after the other), while for the stress alone 4096-point blocks took 1.2–1.6×
+  as long as one block (``--stress-block 4096``).
 
-A heap that keeps being trimmed changes the picture: repeated lone calls whose results are
-dropped at once got fresh pages for their outputs every time (thousands of page faults a
-call), and there 4096-point blocks made a 50k-point stress call 1.5× faster than one block;
-on a warm heap one block was faster there too (``bench/material_throughput.py`` reports the
-time and the page faults per call). After the first block the kernels write straight into
-the full outputs.
+A process's first calls find a cold heap: the first 50k-point SAF 6060 stress call touched
+3,321 fresh pages as one block and 2,093 in 4096-point blocks (the bench's first line); after
+that the heap is warm and the figures above hold. After the first block the kernels write
+straight into the full outputs.
 
 The outputs keep the shapes of the material interface — points first, ``(..., 3, 3)`` or
 ``(..., 6)`` — but are stored **component-major** (:func:`component_major_zeros`): in memory
