@@ -219,8 +219,9 @@ assert same        # the layout changes where the numbers live, never what they 
 # side wins was measured, not guessed: the stress call of the explicit step runs as one block
 # (4096-point blocks made the increment of 50k elements 1.1-1.6× slower, three A/B runs), while
 # the stress with its tangent — 81 numbers a point for the tangent alone — keeps 4096-point
-# blocks (1.1-1.2× faster than one block). Again the numbers are bit-identical either way
-# (`seatfem.materials.blocks`; "block_change_ab" in the same JSON).
+# blocks (one block took 1.15-1.6× as long at 50k points, `bench/material_throughput.py
+# --tangent-block 0`). Again the numbers are bit-identical either way (`seatfem.materials.blocks`;
+# "block_change_ab" in the same JSON).
 #
 # ## 2. What limits the stable step in the seat
 #
