@@ -154,7 +154,8 @@ SPEED_ACCURACY_ENTRIES = (
     ("run_cost.png", f"CPU time per cycle (explicit, HHT) and of the settle against mesh size, with "
      f"fitted exponents, for each cushion; {_SWEEP}"),
     ("explicit_cost.png", "explicit increment cost per element-cycle against element count, 1k-100k; "
-     "measured by `python bench/explicit_throughput.py --repeats 5` (bench/results/)"),
+     "the median and range of repeated runs of `taskset -c 1 python bench/explicit_throughput.py "
+     "--repeats 5` (bench/results/)"),
 )
 
 _CUSHIONS = (("saf6060", "SAF 6060"), ("elastic15000", "Elastic 15000"), ("elastic20000", "Elastic 20000"))

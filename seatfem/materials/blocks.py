@@ -60,9 +60,10 @@ def component_major_zeros(points: tuple[int, ...], components: tuple[int, ...]) 
     return storage.transpose(tuple(range(c, c + p)) + tuple(range(c)))   # (np.moveaxis is slower)
 
 
-def _empty_like_block(result: np.ndarray, n: int) -> np.ndarray:
+def _output_like_block(result: np.ndarray, n: int) -> np.ndarray:
     """The full output ``(n,) + result.shape[1:]`` for a block's ``result``, in its layout
-    (component-major when the block's points are innermost in memory)."""
+    (component-major and zero-filled when the block's points are innermost in memory, else
+    uninitialised: the blocks write every entry)."""
     if result.ndim > 1 and result.strides[0] == result.itemsize and result.shape[0] > 1:
         return component_major_zeros((n,), result.shape[1:])
     return np.empty((n,) + result.shape[1:])
@@ -166,8 +167,8 @@ def blockwise(kernel, F: np.ndarray, state, *args, block: int | None):
             raise inverted_point(error.jacobian, point) from None
         if outputs is None:
             outputs = [None if r is None else
-                       (_map_state(r, lambda x: _empty_like_block(x, n)) if dataclasses.is_dataclass(r)
-                        else _empty_like_block(r, n)) for r in results]
+                       (_map_state(r, lambda x: _output_like_block(x, n)) if dataclasses.is_dataclass(r)
+                        else _output_like_block(r, n)) for r in results]
             for out, r in zip(outputs, results):
                 if r is not None:
                     _store(out, r, block)

@@ -42,7 +42,7 @@ RESULTS_DIR = Path(__file__).resolve().parents[2] / "bench" / "results"
 SIZE_PX = (1200, 800)
 SPEED_ACCURACY_COMMAND = ("python bench/speed_accuracy_reference.py --set all --cushion all && "
                           "python bench/speed_accuracy.py")
-THROUGHPUT_COMMAND = "python bench/explicit_throughput.py --repeats 5"
+THROUGHPUT_COMMAND = "taskset -c 1 python bench/explicit_throughput.py --repeats 5"
 #: Per case of ``speed_accuracy.json``: its file name, title, plotted figure and what that is.
 CASES = {"settle": ("settle", "the settle (15 s)", "settled_pressure_B_Pa",
                     "settled pressure at B"),
