@@ -17,6 +17,9 @@ not fit the compute budget), and the step sequence 20/40/80 increments a cycle a
 0.03/0.02 m and 10 on 0.012 m at 1 Hz. (HHT at 50 Hz was measured on an earlier code: 6–19 %
 off on meshes that explicit runs resolve within 1 %, at a higher cost.) ``variants`` — Tri3 and
 penalty scales 3 and 30 at 20 Hz (SAF 6060), with a Quad4R control point on that code.
+``mass-scaling`` — explicit points at 50, 20 and 10 Hz on 0.03/0.02/0.012 m with the element
+masses scaled so that every element's step is at least 1.5 or 2 times the smallest (fixed
+scaling from the drive's start), and the same points unscaled on that code.
 ``controls`` — seven points of the main sweep to run again on a later code (their CPU-time
 ratios rescale the fidelity tables' costs to it).
 ``--cushion all`` lists every cushion's references first, then every cushion's sweep, so that
@@ -35,7 +38,7 @@ the wall time on an idle core, the benches pinning BLAS to one thread). The sett
 is the run's CPU time up to its first vibration output, less one output interval's share.
 
 Run: ``nice -n 10 python bench/speed_accuracy_reference.py --set reference`` (or ``sweep``,
-``all``, ``variants``; ``--reverse`` for a second sweep sharing the file).
+``all``, ``variants``, ``controls``, ``mass-scaling``; ``--reverse`` for a second sweep sharing the file).
 """
 
 from __future__ import annotations
@@ -68,12 +71,15 @@ EXPLICIT_OUTPUTS = 40
 
 
 def point(cushion="saf6060", frequency_hz=20.0, integrator="explicit", mesh_size=0.012,
-          increments=None, element="quad", penalty_scale=10.0, cycles=CYCLES) -> dict:
+          increments=None, element="quad", penalty_scale=10.0, cycles=CYCLES,
+          mass_scaling=1.0) -> dict:
     """One point as a flat dict (its identity in the results file). ``increments``: HHT
-    increments per cycle (None for explicit); ``cycles = 0`` is the settle alone."""
+    increments per cycle (None for explicit); ``cycles = 0`` is the settle alone;
+    ``mass_scaling``: explicit, every element's step at least this times the smallest."""
     return {"cushion": cushion, "frequency_hz": float(frequency_hz), "integrator": integrator,
             "mesh_size_m": float(mesh_size), "increments_per_cycle": increments,
-            "element": element, "penalty_scale": float(penalty_scale), "cycles": int(cycles)}
+            "element": element, "penalty_scale": float(penalty_scale), "cycles": int(cycles),
+            "mass_scaling": float(mass_scaling)}
 
 
 def settle_point(mesh_size: float, cushion: str = "saf6060", element: str = "quad") -> dict:
@@ -107,6 +113,18 @@ def variant_points(cushion: str = "saf6060") -> list[dict]:
     return pts
 
 
+#: Mass-scaling factors of the ``mass-scaling`` set (1: its unscaled control on the same code).
+MASS_SCALING_FACTORS = (1.0, 1.5, 2.0)
+
+
+def mass_scaling_points(cushion: str = "saf6060") -> list[dict]:
+    """Explicit points at 50, 20 and 10 Hz on 0.03/0.02/0.012 m with each factor of
+    :data:`MASS_SCALING_FACTORS`; the unscaled ones relate this code's costs to the main
+    sweep's and show the shift that the scaling alone makes (same code, same mesh)."""
+    return [point(cushion, f, "explicit", h, mass_scaling=k) for f in (50.0, 20.0, 10.0)
+            for h in (0.012, 0.02, 0.03) for k in MASS_SCALING_FACTORS]
+
+
 def control_points() -> list[dict]:
     """Points of the main sweep that a later code runs again, so that the ratio of their CPU
     times rescales the measured costs to that code (``speed_accuracy.py --fidelity-table
@@ -132,6 +150,8 @@ def run_point(p: dict) -> dict:
         options["element"] = p["element"]
     if p["penalty_scale"] != 10.0:
         options["penalty_scale"] = p["penalty_scale"]
+    if p["mass_scaling"] != 1.0:
+        options["mass_scaling"] = p["mass_scaling"]
     load = os.getloadavg()[0]
     first_output = []          # CPU time at the first vibration output: the settle is over
 
@@ -183,7 +203,9 @@ def identity(record: dict) -> tuple:
 def load_runs(path: Path = RESULTS) -> list[dict]:
     if not path.exists():
         return []
-    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+    # points recorded before mass scaling was a setting ran without it
+    return [{"mass_scaling": 1.0, **json.loads(line)} for line in path.read_text().splitlines()
+            if line.strip()]
 
 
 def run_missing(points: list[dict], path: Path = RESULTS) -> list[dict]:
@@ -209,7 +231,8 @@ def run_missing(points: list[dict], path: Path = RESULTS) -> list[dict]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--set", choices=("reference", "sweep", "all", "variants", "controls"),
+    parser.add_argument("--set", choices=("reference", "sweep", "all", "variants", "controls",
+                                          "mass-scaling"),
                         default="all")
     parser.add_argument("--cushion", default="saf6060",
                         help="saf6060, elastic15000, elastic20000 or all")
@@ -226,6 +249,8 @@ def main() -> None:
         points += [p for c in cushions for p in variant_points(c)]
     if args.set == "controls":
         points += control_points()
+    if args.set == "mass-scaling":
+        points += [p for c in cushions for p in mass_scaling_points(c)]
     new = run_missing(points[::-1] if args.reverse else points)
     print(json.dumps({"points_run": len(new), "wall_s": sum(r.get("wall_s", 0.0) for r in new),
                       "failed": sum("failed" in r for r in new)}))

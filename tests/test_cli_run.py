@@ -60,7 +60,7 @@ def test_command_line_overrides_the_file(tmp_path):
                     'cycles = 3\n[scene]\nfriction = 0.3\n')
     plain = dict(scene=str(path), cushion=None, frequency=None, cycles=None, settle=None,
                  mesh_size=None, integrator=None, increments_per_cycle=None, element=None,
-                 accuracy=None, quick=False)
+                 accuracy=None, mass_scaling=None, quick=False)
     from_file = resolve(Namespace(**plain))
     assert (from_file.run["cushion"], from_file.run["frequency_hz"], from_file.run["cycles"],
             from_file.scene.friction) == ("elastic15000", 1.0, 3, 0.3)
@@ -82,6 +82,8 @@ def test_command_line_overrides_the_file(tmp_path):
     (["--increments-per-cycle", "20"], "increments_per_cycle"),
     (["--integrator", "implicit", "--increments-per-cycle", "0"], "increments_per_cycle"),
     (["--integrator", "auto", "--accuracy", "2"], "accuracy_target"),
+    (["--mass-scaling", "0.5"], "mass_scaling"),
+    (["--integrator", "implicit", "--mass-scaling", "2"], "mass_scaling"),
     (["--frequency", "fast"], "--frequency"),
 ], ids=lambda v: " ".join(v) if isinstance(v, list) else None)
 def test_bad_input_exits_2_with_one_line(tmp_path, args, words):

@@ -19,7 +19,8 @@ FILE_KEYS = (("cushion", "materials", "cushion"), ("frequency", "run", "frequenc
              ("cycles", "run", "cycles"), ("settle", "run", "settle_time_s"),
              ("mesh_size", "run", "mesh_size_m"), ("integrator", "run", "integrator"),
              ("increments_per_cycle", "run", "increments_per_cycle"),
-             ("element", "run", "element"), ("accuracy", "run", "accuracy_target"))
+             ("element", "run", "element"), ("accuracy", "run", "accuracy_target"),
+             ("mass_scaling", "run", "mass_scaling"))
 
 
 def add_parser(sub) -> None:
@@ -48,6 +49,10 @@ def add_parser(sub) -> None:
                      help="quad: Quad4R on quadrilaterals (default); tri: Tri3 on triangles")
     run.add_argument("--accuracy", type=float,
                      help="auto: relative error on the pressure at B to aim at (0.02)")
+    run.add_argument("--mass-scaling", type=float,
+                     help="explicit: scale element masses so that every element's stable step "
+                          "is at least this multiple of the smallest (>= 1; default: the "
+                          "chooser's with --integrator auto, else 1, none)")
     run.add_argument("--quick", action="store_true", help="coarse mesh, few cycles and outputs")
     run.add_argument("--resume", action="store_true", help="go on from the checkpoint in --out")
     run.add_argument("--no-progress", action="store_true", help="no progress bars")

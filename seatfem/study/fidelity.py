@@ -72,6 +72,9 @@ class Fidelity:
         Relative error on the pressure at B (the B amplitude), measured at the band's frequency.
     expected_wall_s : float, optional
         Expected time of the run (settle + ``cycles`` cycles) on one core, s.
+    mass_scaling : float
+        Explicit: the multiple of the smallest element step that the masses are scaled up to
+        (1: none).
     """
 
     integrator: str
@@ -80,6 +83,7 @@ class Fidelity:
     reason: str
     expected_error: float | None = None
     expected_wall_s: float | None = None
+    mass_scaling: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -105,10 +109,12 @@ class MeshCost:
     settle_s: float
 
     def cycle_s(self, integrator: str, frequency_hz: float,
-                increments_per_cycle: int | None) -> float:
-        """One cycle: explicit ``(1/f)/Δt_stable · c_e``, implicit ``N · c_i``, s."""
+                increments_per_cycle: int | None, stable_step_s: float | None = None) -> float:
+        """One cycle: explicit ``(1/f)/Δt_stable · c_e`` (``stable_step_s``: a step other than
+        the mesh's, e.g. with mass scaling), implicit ``N · c_i``, s."""
         if integrator == "explicit":
-            return self.explicit_increment_s / (frequency_hz * self.stable_step_s)
+            step = self.stable_step_s if stable_step_s is None else stable_step_s
+            return self.explicit_increment_s / (frequency_hz * step)
         return increments_per_cycle * self.implicit_increment_s
 
 
@@ -127,6 +133,12 @@ class Setting:
         Measured CPU s of one HHT cycle at the band's frequency (Newton iterations and
         cut-backs included; lower frequencies cost fewer iterations). Explicit cycles are
         priced by :meth:`MeshCost.cycle_s`.
+    mass_scaling : float
+        Explicit: masses scaled so that every element's stable step is at least this multiple
+        of the smallest one (1: none).
+    stable_step_s : float, optional
+        Explicit with mass scaling: the measured step (stable step × 0.9), s; it prices the
+        cycle in place of the mesh's.
     """
 
     integrator: str
@@ -134,6 +146,8 @@ class Setting:
     increments_per_cycle: int | None
     error: float
     cycle_s: float | None = None
+    mass_scaling: float = 1.0
+    stable_step_s: float | None = None
 
 
 class Band(NamedTuple):
@@ -192,7 +206,8 @@ class CushionTable:
         if setting.cycle_s is not None:
             return setting.cycle_s
         return self.mesh_cost(setting.mesh_size_m).cycle_s(setting.integrator, frequency_hz,
-                                                           setting.increments_per_cycle)
+                                                           setting.increments_per_cycle,
+                                                           setting.stable_step_s)
 
     def run_cost_s(self, setting: Setting, frequency_hz: float, cycles: int) -> float:
         """Settle plus ``cycles`` cycles of ``setting`` at ``frequency_hz``, CPU s."""
@@ -274,6 +289,9 @@ def _fidelity(measured: CushionTable, s: Setting, f: float, cycles: int, why: st
     own = measured.cycle_s(s, f)
     if s.integrator == "explicit":
         method = f"explicit central differences on the {1e3 * s.mesh_size_m:g} mm mesh"
+        if s.mass_scaling > 1.0:
+            method += (f" with mass scaling (every element's step at least {s.mass_scaling:g} "
+                       "times the smallest)")
         hht = [h for h in measured.band(f).settings if h.integrator == "implicit"
                and h.mesh_size_m == s.mesh_size_m]
         if hht:
@@ -290,4 +308,4 @@ def _fidelity(measured: CushionTable, s: Setting, f: float, cycles: int, why: st
         versus = f"{other:.3g} s explicit"
     reason = f"{method}: {why}, one {f:g} Hz cycle costing {own:.3g} s against {versus}."
     return Fidelity(s.integrator, s.mesh_size_m, s.increments_per_cycle, reason, s.error,
-                    measured.run_cost_s(s, f, cycles))
+                    measured.run_cost_s(s, f, cycles), s.mass_scaling)

@@ -96,7 +96,8 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
              progress: bool = True, *, increments_per_cycle: int | None = None,
              element: str = "quad", penalty_scale: float = 10.0, prony: bool = True,
              moduli: str = "long-term", accuracy_target: float = 0.02,
-             sampling: Sampling | None = None, checkpoint_wall_s: float = 60.0,
+             mass_scaling: float | None = None, sampling: Sampling | None = None,
+             checkpoint_wall_s: float = 60.0,
              on_output: Callable[[dict], None] | None = None) -> RunResult:
     """Run one case of the study and write its outputs to ``out_dir``.
 
@@ -143,6 +144,11 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
         How the materials read their constants when a Prony series is attached.
     accuracy_target : float
         Relative error on the pressure at B that ``"auto"`` aims at, in (0, 1).
+    mass_scaling : float, optional
+        Explicit only: scale the element masses so that every element's stable step is at
+        least this multiple of the smallest one at the drive's start (>= 1; the added mass is
+        in ``summary["step_sizes"]["vibration"]``). Default: the chooser's (``"auto"``), else 1
+        (no scaling).
     sampling : Sampling, optional
         Outputs, frames and chunks per cycle (default :meth:`Sampling.for_mode`; an implicit
         run may lower them to its increments, see above).
@@ -167,7 +173,7 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
     """
     check_range("checkpoint_wall_s", checkpoint_wall_s, 0.0)
     options = Options(integrator, increments_per_cycle, element, penalty_scale, prony, moduli,
-                      accuracy_target)
+                      accuracy_target, mass_scaling)
     scene, inputs, fidelity = prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time,
                                              mesh_size, options, quick, sampling)
     sampling = sampling_of(inputs)
@@ -205,7 +211,7 @@ def resolved_scene_text(scene, inputs: dict, options: Options, fidelity: dict) -
     sampling it uses (not "auto"), so ``seatfem run DIR/scene.toml`` repeats it exactly."""
     run = {key: inputs[key] for key in ("cushion", "frequency_hz", "cycles", "element",
                                         "integrator", "increments_per_cycle", "penalty_scale",
-                                        "prony", "moduli", "quick")}
+                                        "prony", "moduli", "quick", "mass_scaling")}
     run |= {"mesh_size": inputs["mesh_size_m"], "accuracy_target": options.accuracy_target}
     header = textwrap.wrap(f"The inputs of a seatfem run, resolved. Integrator requested: "
                            f"{fidelity['requested']}; used: {inputs['integrator']} "

@@ -90,6 +90,11 @@ class Options:
         How the constants are read when a Prony series is attached.
     accuracy_target : float
         Relative error on the pressure at B that ``"auto"`` aims at, in (0, 1).
+    mass_scaling : float or None
+        Explicit only: the elements' masses are scaled so that every element's stable step is
+        at least this multiple of the smallest one at the drive's start (>= 1; 1: no scaling;
+        see :func:`~seatfem.study.vibration.vibration_integrator`). None: the chooser's with
+        ``"auto"``, else 1.
     """
 
     integrator: str = "explicit"
@@ -99,6 +104,7 @@ class Options:
     prony: bool = True
     moduli: str = "long-term"
     accuracy_target: float = 0.02
+    mass_scaling: float | None = None
 
     def __post_init__(self):
         check_choice("integrator", self.integrator, REQUESTS)
@@ -115,6 +121,12 @@ class Options:
             raise InputError(f"increments_per_cycle = {self.increments_per_cycle!r} is not "
                              f"allowed with integrator = 'explicit': central differences take "
                              f"the stable step (leave it unset, or use implicit or auto)")
+        if self.mass_scaling is not None:
+            check_range("mass_scaling", self.mass_scaling, 1.0)
+            if self.integrator == "implicit" and self.mass_scaling != 1.0:
+                raise InputError(f"mass_scaling = {self.mass_scaling!r} is not allowed with "
+                                 f"integrator = 'implicit': HHT-alpha has no stable step to "
+                                 f"raise (leave it unset, or use explicit or auto)")
 
 
 def sampling_of(inputs: dict) -> Sampling:
@@ -170,13 +182,16 @@ def resolve_fidelity(options: Options, frequency_hz: float, cushion: Cushion,
         return {"requested": options.integrator, "integrator": options.integrator,
                 "mesh_size_m": mesh_size, "increments_per_cycle": options.increments_per_cycle,
                 "reason": "requested", "expected_error": None, "expected_wall_s": None,
+                "mass_scaling": (1.0 if options.mass_scaling is None
+                                 else float(options.mass_scaling)),
                 "overridden": []}
     from seatfem.study.fidelity import choose_fidelity    # composes runs: imported when asked
 
     chosen = choose_fidelity(frequency_hz, cushion=cushion.value,
                              target=options.accuracy_target, quick=quick, cycles=max(cycles, 1))
     check_choice("chosen integrator", chosen.integrator, INTEGRATORS)
-    given = {"mesh_size_m": mesh_size, "increments_per_cycle": options.increments_per_cycle}
+    given = {"mesh_size_m": mesh_size, "increments_per_cycle": options.increments_per_cycle,
+             "mass_scaling": options.mass_scaling}
     return {"requested": "auto", **asdict(chosen),
             "overridden": [k for k, v in given.items() if v is not None]}
 
@@ -207,6 +222,10 @@ def prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time, mesh_size,
         mesh_size = QUICK_MESH_SIZE if quick else scene.mesh_size_m
     mesh_size = check_mesh_size(scene, mesh_size)
     integrator = fidelity["integrator"]
+    mass_scaling = (fidelity["mass_scaling"] if options.mass_scaling is None
+                    else float(options.mass_scaling))
+    if integrator == "implicit":
+        mass_scaling = 1.0              # what auto chose, or the request; implicit has none
     increments = None
     if integrator == "implicit":
         requested = (options.increments_per_cycle if options.increments_per_cycle is not None
@@ -217,7 +236,7 @@ def prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time, mesh_size,
     inputs = {"cushion": cushion.value, "frequency_hz": float(frequency_hz), "cycles": cycles,
               "settle_time_s": float(scene.settle_time_s), "mesh_size_m": float(mesh_size),
               "integrator": integrator, "integrator_requested": options.integrator,
-              "increments_per_cycle": increments,
+              "increments_per_cycle": increments, "mass_scaling": mass_scaling,
               "accuracy_target": options.accuracy_target if options.integrator == "auto" else None,
               "element": options.element, "penalty_scale": float(options.penalty_scale),
               "prony": options.prony, "moduli": options.moduli, "quick": bool(quick),

@@ -22,7 +22,9 @@ Tables and keys
     ``frequency_hz``, ``cycles``, ``settle_time_s``, ``mesh_size_m`` (left out: the chooser's
     with ``integrator = "auto"``, else the default), ``element`` (quad | tri), ``integrator``
     (explicit | implicit | auto), ``increments_per_cycle`` (implicit only; left out: one per
-    output), ``accuracy_target`` (auto), ``quick``.
+    output), ``accuracy_target`` (auto), ``quick``, ``mass_scaling`` (explicit: scale the
+    element masses so that every element's stable step is at least this multiple of the
+    smallest; left out: the chooser's with ``auto``, else 1).
 ``[outputs]``
     ``outputs_per_cycle``, ``frames_per_cycle``, ``chunks_per_cycle`` (left out:
     :meth:`~seatfem.study.run_inputs.Sampling.for_mode`).
@@ -89,7 +91,7 @@ class SceneFile:
         ``frequency_hz``, ``cycles`` (default: the scene's ``n_cycles``, 2 when quick),
         ``mesh_size`` (None: not given), ``element``,
         ``integrator``, ``increments_per_cycle`` (None: not given), ``accuracy_target``,
-        ``quick``, ``prony``, ``moduli``, ``penalty_scale``.
+        ``quick``, ``prony``, ``moduli``, ``penalty_scale``, ``mass_scaling`` (None: not given).
     sampling : Sampling
     """
 
@@ -255,6 +257,8 @@ def scene_file_text(scene: PaperScene, run: dict, sampling: Sampling, header: st
         ("increments_per_cycle", run["increments_per_cycle"],
          "implicit: HHT increments per period; unset: one per output"),
         ("accuracy_target", run["accuracy_target"], "auto: relative error on the B pressure"),
+        ("mass_scaling", run["mass_scaling"],
+         "explicit: element steps at least this times the smallest; unset: auto's, else 1"),
         ("quick", run["quick"], "coarse defaults for tests")])
     table("outputs", "per cycle: history rows, field frames, checkpoint chunks", [
         (key, value, "") for key, value in asdict(sampling).items()])

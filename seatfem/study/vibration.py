@@ -17,6 +17,7 @@ from seatfem.analysis import Analysis, Step
 from seatfem.errors import NumericalFailure
 from seatfem.integrators.central_difference import CentralDifference
 from seatfem.integrators.energy import EnergyBalance
+from seatfem.integrators.mass_scaling import MassScaling
 from seatfem.integrators.newmark import HHT
 from seatfem.integrators.solution import SolutionState
 from seatfem.integrators.step_control import StepControl
@@ -25,11 +26,17 @@ from seatfem.study.outputs import FrameWriter, atomic_write_text, history_csv, h
 from seatfem.study.strain_watch import StrainRangeWatch
 
 
-def vibration_integrator(inputs: dict):
+def vibration_integrator(inputs: dict, mass_scaling_step: float | None = None):
     """Central differences (stable step × 0.9), or HHT-α (α = −0.05) with increments of
-    ``period / inputs["increments_per_cycle"]`` (cut on a failed increment, then grown back)."""
+    ``period / inputs["increments_per_cycle"]`` (cut on a failed increment, then grown back).
+
+    ``mass_scaling_step`` (s, explicit only): the target of a fixed
+    :class:`~seatfem.integrators.mass_scaling.MassScaling` — every element whose stable step is
+    below it gets its density scaled by ``(Δt_target/Δt_e)²``, recomputed at the start of each
+    chunk; None: no scaling."""
     if inputs["integrator"] == "explicit":
-        return CentralDifference()
+        scaling = None if mass_scaling_step is None else MassScaling(mass_scaling_step)
+        return CentralDifference(mass_scaling=scaling)
     increment = 1.0 / (inputs["frequency_hz"] * inputs["increments_per_cycle"])
     return HHT(step_control=StepControl(initial=increment, maximum=increment))
 
@@ -77,7 +84,20 @@ class Vibration:
         self.interval = period / sampling.outputs_per_cycle
         self.n_chunks = inputs["cycles"] * sampling.chunks_per_cycle
         self.t0 = inputs["settle_time_s"]
-        self.integrator = vibration_integrator(inputs)
+        self.integrator = vibration_integrator(inputs, self._mass_scaling_step())
+
+    def _mass_scaling_step(self) -> float | None:
+        """The mass-scaling target, s: ``inputs["mass_scaling"]`` times the smallest element step
+        at the drive's start (computed once and kept in the step sizes, so a resumed run scales
+        to the same target); None without scaling."""
+        factor = self.inputs.get("mass_scaling", 1.0)
+        if self.inputs["integrator"] != "explicit" or factor == 1.0:
+            return None
+        if "mass_scaling_target_s" not in self.step_sizes:
+            start = self.checkpoint.solution
+            smallest = float(self.seat.model.element_time_steps(start.q, start.system_state).min())
+            self.step_sizes["mass_scaling_target_s"] = factor * smallest
+        return self.step_sizes["mass_scaling_target_s"]
 
     def _steps(self) -> list[Step]:
         per_cycle = self.sampling.chunks_per_cycle
@@ -111,6 +131,8 @@ class Vibration:
         if not chunk_end:          # a chunk's last increment is cut to land on its end
             sizes["min_s"] = min(sizes["min_s"], solution.time_step)
             sizes["max_s"] = max(sizes["max_s"], solution.time_step)
+        if "mass_scaling_target_s" in sizes:
+            sizes["added_mass_kg"] = max(sizes.get("added_mass_kg", 0.0), solution.added_mass)
         n_vibration = len(self.rows) - 1
         if n_vibration % (self.sampling.outputs_per_cycle // self.sampling.frames_per_cycle) == 0:
             self.frames.add(seat_field_frame(self.seat, solution, f"t = {solution.time:.4f} s"))
