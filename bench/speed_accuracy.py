@@ -11,7 +11,10 @@ Reads the points that ``bench/speed_accuracy_reference.py`` ran
   settled B pressure and von Mises). A sequence that does not extrapolate keeps the finest
   value, with the spread as its uncertainty. At 1 Hz the HHT step error is added from the step
   sequence at 0.012 m (20/40/80 increments a cycle, Richardson in ``Δt ∝ 1/N``).
-* **points**: every run with its cost and its relative error against the reference;
+* **points**: every run with its cost and its relative error against the reference; the
+  mass-scaled explicit points of a later code enter as main-code points, priced by the main
+  code's unscaled point and the ratio of their increments to that code's unscaled run of the
+  same point (:func:`rescaled_to_main`);
 * **fronts**: the Pareto front (no other point is both cheaper and more accurate) per
   frequency, on the error of the B amplitude;
 * **fits**: cost of one vibration cycle against the mesh size, explicit (20 Hz) and HHT
@@ -53,7 +56,7 @@ FRONT_FIGURE = {"settle": "settled_pressure_B_Pa", "vibration": "steady_amplitud
 REFERENCE_METHODS = {50.0: {"integrator": "explicit"}, 20.0: {"integrator": "explicit"},
                      10.0: {"integrator": "explicit"},
                      1.0: {"integrator": "implicit", "increments_per_cycle": 80}}
-STANDARD = {"element": "quad", "penalty_scale": 10.0}
+STANDARD = {"element": "quad", "penalty_scale": 10.0, "mass_scaling": 1.0}
 
 
 def _select(runs, **want) -> list[dict]:
@@ -119,6 +122,8 @@ def label(r: dict, main_code: str | None = None) -> str:
     extra = "" if r["element"] == "quad" else f" {r['element']}"
     if r["penalty_scale"] != 10.0:
         extra += f" penalty×{r['penalty_scale']:g}"
+    if r.get("mass_scaling", 1.0) != 1.0:
+        extra += f" mass×{r['mass_scaling']:g}"
     if main_code is not None and r.get("code") != main_code:
         extra += f" @{r.get('code')}"
     return f"{method} {1e3 * r['mesh_size_m']:g} mm{extra}"
@@ -142,7 +147,8 @@ def errors(runs, refs, cushion: str, main_code: str | None = None) -> dict:
                 "label": label(r, main_code), "code": r.get("code"), "integrator": r["integrator"],
                 "mesh_size_m": r["mesh_size_m"], "element": r["element"],
                 "increments_per_cycle": r["increments_per_cycle"],
-                "penalty_scale": r["penalty_scale"],
+                "penalty_scale": r["penalty_scale"], "mass_scaling": r["mass_scaling"],
+                "cost_rescaled_from": r.get("cost_rescaled_from"),
                 "cost_s": r["settle_cpu_s"] if settle else r["cpu_s"],
                 "wall_s": r["settle_wall_s"] if settle else r["wall_s"],
                 "load_average": r["load_average"], "cycle_cost_s": cycle,
@@ -160,7 +166,7 @@ def errors(runs, refs, cushion: str, main_code: str | None = None) -> dict:
 def code_speed(every, main_code: str) -> dict:
     """CPU time of the same point on each other code over its time on ``main_code``."""
     keys = ("cushion", "frequency_hz", "integrator", "mesh_size_m", "increments_per_cycle",
-            "element", "penalty_scale", "cycles")
+            "element", "penalty_scale", "cycles", "mass_scaling")
     out = {}
     for r in every:
         same = [m for m in every if m.get("code") == main_code and r.get("code") != main_code
@@ -206,14 +212,50 @@ def cost_fits(runs, cushion: str) -> dict:
     return fits
 
 
+SAME_POINT = ("cushion", "frequency_hz", "integrator", "mesh_size_m", "increments_per_cycle",
+              "element", "penalty_scale", "cycles")
+
+
+def rescaled_to_main(every: list[dict], main_code: str) -> list[dict]:
+    """Mass-scaled points of other codes, as if the main code had run them.
+
+    Each is related to the main sweep by its own code's *unscaled* run of the same point
+    (same cushion, frequency and mesh): scaling changes how many increments a cycle takes, not
+    what one costs (the same elements, contact and outputs; the element steps are evaluated
+    once a chunk), so its cost is the main code's point with the cycles' CPU time times the
+    ratio of increments, scaled to unscaled, on that code. That ratio is a count, free of the
+    load on the machine; the point's own CPU time is kept beside (``measured_cpu_s``). The
+    errors stay the point's own, measured against the references.
+    """
+    out = []
+    for r in every:
+        if r["mass_scaling"] == 1.0 or r.get("code") == main_code or not r["cycles"]:
+            continue
+        key = {k: r[k] for k in SAME_POINT} | {"mass_scaling": 1.0}
+        control = _select([m for m in every if m.get("code") == r.get("code")], **key)
+        main = _select([m for m in every if m.get("code") == main_code], **key)
+        if not control or not main:
+            continue
+        c, m = control[0], main[0]
+        gain = c["increments"] / r["increments"]
+        out.append(r | {"code": main_code, "cost_rescaled_from": r.get("code"),
+                        "measured_cpu_s": r["cpu_s"], "settle_cpu_s": m["settle_cpu_s"],
+                        "cpu_s": m["settle_cpu_s"] + (m["cpu_s"] - m["settle_cpu_s"]) / gain,
+                        "increments": m["increments"] / gain})
+    return out
+
+
 def analyse(every: list[dict]) -> dict:
     """The result dict written to :data:`OUT` from every recorded point."""
     codes = [r.get("code") for r in every]
     main_code = max(set(codes), key=codes.count)
     runs = [r for r in every if r.get("code") == main_code]     # references, fronts, fits
-    # other codes: those that ran variants (Tri3, penalty scales), with their control points
+    runs += rescaled_to_main(every, main_code)      # mass-scaled points (never references)
+    # other codes: those that ran variants (Tri3, penalty scales, mass scaling), with their
+    # control points
     variant_codes = {r.get("code") for r in every
-                     if r["element"] != "quad" or r["penalty_scale"] != 10.0} - {main_code}
+                     if r["element"] != "quad" or r["penalty_scale"] != 10.0
+                     or r["mass_scaling"] != 1.0} - {main_code}
     beside = [r for r in every if r.get("code") in variant_codes]
     cushions = {}
     for cushion in CUSHIONS:

@@ -181,7 +181,8 @@ def run_point(p: dict) -> dict:
             "settled_mises_IT_Pa": s["settled"]["mises_IT_Pa"],
             "amplitude_B_Pa": s["pressure_B"]["amplitude_Pa"],
             "peak_pressure_B_Pa": vibration.get("pressure_B_Pa", {}).get("max"),
-            "peak_mises_IT_Pa": mises["max"], **steady}
+            "peak_mises_IT_Pa": mises["max"],
+            "added_mass_kg": s["step_sizes"]["vibration"].get("added_mass_kg", 0.0), **steady}
 
 
 def steady_figures(rows: list[dict], p: dict) -> dict:

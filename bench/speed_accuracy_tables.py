@@ -13,7 +13,8 @@ Used by ``bench/speed_accuracy.py`` (which calls these with its analysed points)
 * :func:`fidelity_tables` — the source of :mod:`seatfem.study.fidelity_tables` from the analysed
   result: per cushion, per mesh the median stable step, increment costs and the settle's cost; per
   measured frequency every standard Quad4R setting of the main code with its deviation from the
-  reference and, for HHT, its measured cycle cost. A run that *is* the reference (deviation 0)
+  reference and, for HHT, its measured cycle cost; a mass-scaled explicit setting carries its
+  factor and its step (rescaled to the main code's mesh, see ``speed_accuracy.rescaled_to_main``). A run that *is* the reference (deviation 0)
   is left out: its own error is not measured.
 
 Costs are CPU seconds of one core. ``COST_SCALE`` converts them to the code the tables are for
@@ -43,7 +44,8 @@ EDGES = {"1": "1.0", "10": "10.0", "20": "20.0", "50": "inf"}
 def _same_choice(p: dict, chosen) -> bool:
     return (p["integrator"] == chosen.integrator and p["element"] == "quad"
             and p["penalty_scale"] == 10.0 and math.isclose(p["mesh_size_m"], chosen.mesh_size_m)
-            and p["increments_per_cycle"] == chosen.increments_per_cycle)
+            and p["increments_per_cycle"] == chosen.increments_per_cycle
+            and p["mass_scaling"] == chosen.mass_scaling)
 
 
 def goals(cushion: str, points_by_case: dict, refs: dict, target: float) -> dict:
@@ -129,7 +131,8 @@ def cost_scale(result: dict, code: str) -> dict:
 def _mesh_rows(vib: list[dict], settles: dict, scale: dict) -> list[str]:
     rows = []
     for h in sorted({p["mesh_size_m"] for p in vib}, reverse=True):
-        ex = [p for p in vib if p["mesh_size_m"] == h and p["integrator"] == "explicit"]
+        ex = [p for p in vib if p["mesh_size_m"] == h and p["integrator"] == "explicit"
+              and p["mass_scaling"] == 1.0]
         im = [p for p in vib if p["mesh_size_m"] == h and p["integrator"] == "implicit"]
         if not ex or h not in settles:
             continue
@@ -169,6 +172,9 @@ def fidelity_tables(result: dict, scale: dict | None = None) -> str:
                             key=lambda p: p["cost_s"]):
                 cycle = (f", {scale['implicit'] * p['cycle_cost_s']:.3g}"
                          if p["integrator"] == "implicit" else "")
+                if p["mass_scaling"] != 1.0:       # its own step prices it
+                    cycle = f", None, {float(p['mass_scaling'])!r}, {p['stable_step_s']:.3g}"
+
                 lines.append(f"                Setting({p['integrator']!r}, {p['mesh_size_m']:g}, "
                              f"{p['increments_per_cycle']}, {p['errors'][FIGURE]:.3g}{cycle}),")
             lines.append(f"            ), {uncertainty:.3g}),")

@@ -54,17 +54,34 @@ def test_the_choice_is_the_cheapest_measured_setting_within_the_target(cushion, 
         assert ("uncertainty of the reference" in chosen.reason) == (checkable > target)
 
 
-def test_explicit_cycles_are_priced_by_the_stable_step_and_hht_cycles_as_measured():
-    measured = table("saf6060")
+@pytest.mark.parametrize("cushion", CUSHIONS)
+def test_explicit_cycles_are_priced_by_the_stable_step_and_hht_cycles_as_measured(cushion):
+    """An explicit cycle costs (1/f)/Δt increments of the mesh's cost; a mass-scaled setting
+    has its own, longer step (by less than its factor: the contact penalty and the elements next
+    above the smallest bind too); HHT cycles are as measured."""
+    measured = table(cushion)
     for band in measured.bands.values():
         for s in band.settings:
             mesh = measured.mesh_cost(s.mesh_size_m)
             if s.integrator == "explicit":
                 assert s.cycle_s is None
+                step = mesh.stable_step_s if s.stable_step_s is None else s.stable_step_s
+                assert (s.stable_step_s is None) == (s.mass_scaling == 1.0)
+                assert 1.0 <= step / mesh.stable_step_s <= 1.05 * s.mass_scaling
                 assert measured.cycle_s(s, 20.0) == pytest.approx(
-                    mesh.explicit_increment_s / (20.0 * mesh.stable_step_s))
+                    mesh.explicit_increment_s / (20.0 * step))
             else:
+                assert s.mass_scaling == 1.0 and s.stable_step_s is None
                 assert measured.cycle_s(s, 20.0) == s.cycle_s > 0.0
+
+
+def test_a_mass_scaled_choice_says_so():
+    """Wherever the chooser takes a mass-scaled setting its reason names the scaling, and the
+    fidelity carries the factor a run then uses."""
+    chosen = [choose_fidelity(f, cushion=c) for c in CUSHIONS for f in FREQUENCIES]
+    for fidelity in chosen:
+        assert ("mass scaling" in fidelity.reason) == (fidelity.mass_scaling > 1.0)
+        assert fidelity.mass_scaling == 1.0 or fidelity.integrator == "explicit"
 
 
 def test_the_reason_is_one_sentence_naming_the_method():

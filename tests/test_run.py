@@ -155,6 +155,39 @@ def test_resume_of_a_finished_run_rewrites_the_same_outputs(reference, tmp_path)
     assert again.resumed and _numbers(again.summary) == _numbers(reference.summary)
 
 
+@pytest.fixture(scope="module")
+def mass_scaled(tmp_path_factory):
+    return run_case(out_dir=tmp_path_factory.mktemp("mass_scaled"), mass_scaling=2.0, **CASE)
+
+
+def test_mass_scaling_raises_the_step_and_reports_the_added_mass(reference, mass_scaled):
+    """Every element's step brought up to twice the smallest: the step grows by 2 at the
+    drive's start (the scaled step is then fixed, while the unscaled one drifts by a few per
+    cent over the run), the added mass is reported (on this coarse mesh about 1 kg, where a
+    fifth of the muscle's elements are within twice the smallest step), and the B amplitude of
+    this quick case moves by less than 1 %."""
+    plain, scaled = (r.summary["step_sizes"]["vibration"] for r in (reference, mass_scaled))
+    seat_mass = reference.summary["body_mass_kg"]
+    assert mass_scaled.summary["inputs"]["mass_scaling"] == 2.0
+    assert scaled["mass_scaling_target_s"] > plain["max_s"] / 0.9     # above the stable step
+    assert 1.9 < scaled["min_s"] / plain["min_s"] < 2.1
+    assert scaled["increments"] < plain["increments"] / 1.2
+    assert 0.0 < scaled["added_mass_kg"] < 0.02 * seat_mass      # 1.04 kg of 96 kg here
+    amplitude = [r.summary["pressure_B"]["amplitude_Pa"] for r in (reference, mass_scaled)]
+    assert amplitude[1] == pytest.approx(amplitude[0], rel=0.01)
+    assert "mass_scaling = 2.0" in (mass_scaled.out_dir / "scene.toml").read_text()
+
+
+def test_a_mass_scaled_run_resumes_to_the_same_numbers(mass_scaled, tmp_path):
+    """The scaling target is kept in the checkpoint: a resumed run scales to the same one."""
+    hook, _ = _stop_after(27)
+    with pytest.raises(KeyboardInterrupt):
+        run_case(out_dir=tmp_path, mass_scaling=2.0, on_output=hook, **CASE)
+    resumed = run_case(out_dir=tmp_path, resume=True, mass_scaling=2.0, **CASE)
+    assert _numbers(resumed.summary) == _numbers(mass_scaled.summary)
+    np.testing.assert_array_equal(resumed.final.q, mass_scaled.final.q)
+
+
 def test_settle_only(tmp_path):
     # what a killed run may leave behind is cleared
     (tmp_path / "fields").mkdir()
@@ -213,7 +246,9 @@ def test_options_are_recorded(reference):
     assert s["fidelity"] == {"requested": "explicit", "integrator": "explicit",
                              "mesh_size_m": 0.03, "increments_per_cycle": None,
                              "reason": "requested", "expected_error": None,
-                             "expected_wall_s": None, "overridden": []}
+                             "expected_wall_s": None, "mass_scaling": 1.0, "overridden": []}
+    assert s["inputs"]["mass_scaling"] == 1.0
+    assert "mass_scaling_target_s" not in s["step_sizes"]["vibration"]
     # the paper's muscle stays within ~2 % strain here, well inside its Drucker band
     assert s["warnings"] == []
 
@@ -222,6 +257,7 @@ def test_options_are_recorded(reference):
     ({"element": "tri"}, "element"), ({"penalty_scale": 5.0}, "penalty_scale"),
     ({"prony": False}, "prony"), ({"moduli": "instantaneous"}, "moduli"),
     ({"integrator": "implicit"}, "increments_per_cycle"),   # the first differing key, sorted
+    ({"mass_scaling": 1.5}, "mass_scaling"),
 ])
 def test_resume_with_other_options_is_refused(reference, change, key):
     with pytest.raises(InputError, match=f"{key} = .*{key} = "):
@@ -238,6 +274,8 @@ def test_resume_with_other_options_is_refused(reference, change, key):
     ({"integrator": "implicit", "increments_per_cycle": 2.5}, "increments_per_cycle"),
     ({"increments_per_cycle": 20}, "increments_per_cycle .*explicit"),
     ({"integrator": "auto", "accuracy_target": 1.5}, "accuracy_target"),
+    ({"mass_scaling": 0.5}, "mass_scaling"), ({"mass_scaling": float("nan")}, "mass_scaling"),
+    ({"integrator": "implicit", "mass_scaling": 2.0}, "mass_scaling .*implicit"),
 ])
 def test_bad_input(tmp_path, change, words):
     with pytest.raises(InputError, match=words):

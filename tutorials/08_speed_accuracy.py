@@ -266,8 +266,13 @@ print(f"elements alone {element_only:.3g} s; with the contact penalty {with_cont
 # cells are larger and the foam far softer, although its squeezed cells under the IT are thinner
 # and stiffer than at the start. The contact springs, with $\varepsilon = 10\,M/h$ taken from
 # the *cushion* elements, cost only the printed few per cent: the soft slave side keeps them
-# gentle. Mass scaling of the IT cells, or a larger `it_refinement`, would buy step; both change the
-# answer near the IT, which is what the study measures.
+# gentle. Mass scaling buys step here cheaply: only the few cells near the IT are far below the
+# median, so bringing every cell up to $k$ times the smallest step (`run_case(...,
+# mass_scaling=k)`) scales the density of those few and raises the step by nearly $k$. The price is
+# inertia added next to the IT, which the run's summary reports (0.06 kg of the 96 kg seat model on
+# the 12 mm mesh at $k = 1.5$). Whether the answer survives is measured like any other setting
+# (`bench/speed_accuracy_reference.py --set mass-scaling`): the chooser below takes a
+# mass-scaled setting only where its own measured error meets the target.
 #
 # **How safe is the estimate?** The true limit is $2/\omega_{max}$, with $\omega_{max}^2$ the
 # largest eigenvalue of $M^{-1}K$ of the settled model (free dofs, tangent with the contact).
@@ -551,15 +556,16 @@ for cushion in CUSHIONS:
         (f"f ≤ {edge:g} Hz" if math.isfinite(edge) else "above")
         + f" → measured at {bands[edge].frequency_hz:g} Hz ({len(bands[edge].settings)} settings, "
         f"reference ± {bands[edge].reference_uncertainty:.1%})" for edge in sorted(bands)))
-print(f"{'f (Hz)':>7s} {'cushion':>13s} {'integrator':>10s} {'mesh (m)':>8s} {'N':>4s} {'error':>6s} "
+print(f"{'f (Hz)':>7s} {'cushion':>13s} {'integrator':>10s} {'mesh (m)':>8s} {'N/mass':>6s} {'error':>6s} "
       f"{'held to':>7s} {f'{STUDY_CYCLES} cycles':>10s}  (measured at)")
 choices = {}
 for f in STUDY_FREQUENCIES_HZ:
     for cushion in CUSHIONS:
         choice = choose_fidelity(f, cushion=cushion.value, target=TARGET)
         choices[f, cushion] = choice
-        n = "" if choice.increments_per_cycle is None else str(choice.increments_per_cycle)
-        print(f"{f:7g} {cushion.label:>13s} {choice.integrator:>10s} {choice.mesh_size_m:8g} {n:>4s} "
+        n = ("" if choice.increments_per_cycle is None else str(choice.increments_per_cycle)) + (
+            f"m×{choice.mass_scaling:g}" if choice.mass_scaling > 1.0 else "")
+        print(f"{f:7g} {cushion.label:>13s} {choice.integrator:>10s} {choice.mesh_size_m:8g} {n:>6s} "
               f"{choice.expected_error:6.1%} {held_to(cushion, f):7.1%} {choice.expected_wall_s / 60:8.1f} min  "
               f"({table(cushion.value).band(f).frequency_hz:g} Hz)")
 print()

@@ -30,6 +30,17 @@ cycles and does not depend on the ``cycles`` a run asks for (only the expected w
 does). An HHT cycle measured at the band's frequency prices the lower frequencies of its band
 from above.
 
+Mass scaling is the third lever of an explicit setting. The step of the seat's explicit runs
+is set by a few small muscle elements at the IT's edge (on the 12 mm mesh the smallest element
+step is 2.9e-5 s, the median 1.0e-4 s); scaling the density of every element whose step is below
+``k`` times the smallest by ``(Δt_target/Δt_e)²`` (:class:`~seatfem.integrators.MassScaling`)
+raises the step by ``k`` for an added mass that the run's summary reports (0.06 kg on the 12 mm
+mesh at ``k = 1.5``, about 1 kg on the 30 mm mesh at ``k = 2``, of a 96 kg seat model), most of
+it next to the 27 kg IT. A mass-scaled setting is measured like the others (its own error against the
+reference) and priced by its own step; where the added inertia moves the B amplitude too far
+(the elastic cushions at 50 Hz lose contact under the IT every cycle, and there the amplitude is
+sensitive to anything) the unscaled setting stays the cheaper one that meets the target.
+
 The numbers live in :mod:`seatfem.study.fidelity_tables`, one table per cushion: ``python bench/speed_accuracy_reference.py --set all --cushion all`` runs the
 points (6 cycles each; the B amplitude over the last 3), ``python bench/speed_accuracy.py``
 compares them with each cushion's reference (Richardson over the three finest meshes where the
