@@ -4,7 +4,8 @@ Used by ``bench/speed_accuracy.py`` (which calls these with its analysed points)
 
 * :func:`goals` — per cushion and measured frequency, whether
   :func:`~seatfem.study.fidelity.choose_fidelity` lands within 1.5× of the cheapest measured point
-  that meets the target, and whether its own point meets it; the target is the larger of the
+  that meets the target (among the settings the tables offer: not the factor-2 mass scaling,
+  see :data:`OFFERED_MASS_SCALING`), and whether its own point meets it; the target is the larger of the
   asked one and the reference's own uncertainty there (``target_checked``; ``target_verified``
   says whether that is the asked one), as the chooser holds it;
 * :func:`study_estimate` — the full study (3 cushions × 0.1, 1, 10, 20, 50 Hz × 50 cycles) at the
@@ -34,6 +35,11 @@ from seatfem.study.cases import RunSettings, study_cases
 from seatfem.study.sweep import longest_first
 
 FIGURE = "steady_amplitude_B_Pa"
+#: Mass-scaling factors the tables offer the chooser. Factor 2 is measured (and drawn) but not
+#: offered: over the study's 50 cycles it moved the B amplitude of SAF 6060 at 50 Hz on 12 mm by
+#: -2.7 % against the unscaled run, where factor 1.5 and a safety factor of 0.8 instead of 0.9
+#: each moved it by less than 0.1 %; the 6-cycle points had shown -0.2 % for factor 2.
+OFFERED_MASS_SCALING = (1.0, 1.5)
 #: Study frequencies (Hz) and the workers the study runs on.
 STUDY_FREQUENCIES = (0.1, 1.0, 10.0, 20.0, 50.0)
 CORES = 2
@@ -58,7 +64,9 @@ def goals(cushion: str, points_by_case: dict, refs: dict, target: float) -> dict
         # the target the chooser holds a setting to: a closer one than the reference's own
         # uncertainty cannot be checked (see choose_fidelity)
         checkable = max(target, refs[case][FIGURE]["uncertainty"])
-        main = [p for p in points if "@" not in p["label"]]        # the front's points
+        # the front's points, of the settings the tables offer (see OFFERED_MASS_SCALING)
+        main = [p for p in points if "@" not in p["label"]
+                and p["mass_scaling"] in OFFERED_MASS_SCALING]
         meeting = [p for p in main if p["errors"][FIGURE] <= checkable]
         cheapest = min(meeting, key=lambda p: p["cost_s"], default=None)
         chosen = choose_fidelity(float(case), cushion=cushion, target=target)
@@ -168,7 +176,8 @@ def fidelity_tables(result: dict, scale: dict | None = None) -> str:
                 continue
             uncertainty = data["references"][case][FIGURE]["uncertainty"]
             lines.append(f"            {edge}: Band({float(case):.1f}, (")
-            for p in sorted((p for p in points[case] if standard(p) and p["errors"][FIGURE] > 0.0),
+            for p in sorted((p for p in points[case] if standard(p) and p["errors"][FIGURE] > 0.0
+                             and p["mass_scaling"] in OFFERED_MASS_SCALING),
                             key=lambda p: p["cost_s"]):
                 cycle = (f", {scale['implicit'] * p['cycle_cost_s']:.3g}"
                          if p["integrator"] == "implicit" else "")
