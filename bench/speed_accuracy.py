@@ -256,7 +256,8 @@ def analyse(every: list[dict]) -> dict:
     variant_codes = {r.get("code") for r in every
                      if r["element"] != "quad" or r["penalty_scale"] != 10.0
                      or r["mass_scaling"] != 1.0} - {main_code}
-    beside = [r for r in every if r.get("code") in variant_codes]
+    # (a mass-scaled point of another code is drawn once: rescaled, among the main code's)
+    beside = [r for r in every if r.get("code") in variant_codes and r["mass_scaling"] == 1.0]
     cushions = {}
     for cushion in CUSHIONS:
         refs = references(runs, cushion)

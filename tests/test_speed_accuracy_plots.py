@@ -113,7 +113,7 @@ def test_the_pick_note_says_when_the_pick_was_not_measured_or_misses():
     measured = {"chosen_measured": {"label": "explicit 12 mm"}, "cost_ratio": 1.25,
                 "chosen_meets_target": False}
     assert pick_text(measured, 0.02) == ("choose_fidelity: explicit 12 mm,\n1.25× the cheapest "
-                                         "within 2%,\nmisses the target")
+                                         "offered within 2%,\nmisses the target")
     unmeasured = {"chosen": {"integrator": "implicit", "mesh_size_m": 0.02,
                              "increments_per_cycle": 20},
                   "note": "the chosen setting was not measured"}

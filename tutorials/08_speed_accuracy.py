@@ -269,8 +269,8 @@ print(f"elements alone {element_only:.3g} s; with the contact penalty {with_cont
 # gentle. Mass scaling buys step here cheaply: only the few cells near the IT are far below the
 # median, so bringing every cell up to $k$ times the smallest step (`run_case(...,
 # mass_scaling=k)`) scales the density of those few and raises the step by nearly $k$. The price is
-# inertia added next to the IT, which the run's summary reports (0.06 kg of the 96 kg seat model on
-# the 12 mm mesh at $k = 1.5$). Whether the answer survives is measured like any other setting
+# inertia added next to the IT, which the run's summary reports (0.03–0.05 kg of the 96 kg seat
+# model on the 12 mm mesh at $k = 1.5$). Whether the answer survives is measured like any other setting
 # (`bench/speed_accuracy_reference.py --set mass-scaling`): the chooser below takes a
 # mass-scaled setting only where its own measured error meets the target.
 #
@@ -600,7 +600,7 @@ for cushion in CUSHIONS:
         if not goal:
             continue
         cheapest = goal.get("cheapest_meeting_target")
-        line = f"{cushion.label:13s} {case:>2s} Hz: cheapest within target " + (
+        line = f"{cushion.label:13s} {case:>2s} Hz: cheapest offered within target " + (
             f"{cheapest['label']} ({cheapest['cost_s']:.3g} s)" if cheapest else "none")
         if "cost_ratio" in goal:
             line += (f"; chosen {goal['chosen_measured']['label']} ({goal['chosen_measured']['cost_s']:.3g} s), "

@@ -35,7 +35,7 @@ is set by a few small muscle elements at the IT's edge (on the 12 mm mesh the sm
 step is 2.9e-5 s, the median 1.0e-4 s); scaling the density of every element whose step is below
 ``k`` times the smallest by ``(Δt_target/Δt_e)²`` (:class:`~seatfem.integrators.MassScaling`)
 raises the step by nearly ``k`` for an added mass that the run's summary reports (at ``k = 1.5``
-0.06 kg on the 12 mm mesh and 0.16 kg on the 30 mm one, of a 96 kg seat model), most of it next
+0.03–0.05 kg on the 12 mm mesh and 0.16 kg on the 30 mm one, of a 96 kg seat model), most of it next
 to the 27 kg IT. The tables offer ``k = 1.5``: ``k = 2`` halves the increments, but over the
 study's 50 cycles it moved the B amplitude of SAF 6060 at 50 Hz by 2.7 %, which the 6-cycle
 points did not show (``bench/speed_accuracy_tables.py``). A mass-scaled setting is measured like the others (its own error against the

@@ -60,7 +60,7 @@ def pick_text(goal: dict, target: float) -> str:
     if goal.get("chosen_measured"):
         text = f"choose_fidelity: {goal['chosen_measured']['label']}"
         if goal.get("cost_ratio") is not None:
-            text += f",\n{goal['cost_ratio']:.2f}× the cheapest within {target:.0%}"
+            text += f",\n{goal['cost_ratio']:.2f}× the cheapest offered within {target:.0%}"
         if goal.get("chosen_meets_target") is False:
             text += ",\nmisses the target"
         return text
@@ -92,11 +92,12 @@ def method_name(marker: str) -> str:
 
 def _variant(point: dict) -> str:
     """What the label of ``point`` says beyond method and mesh, short: ``"tri"``, ``"pen.×3"``
-    (penalty scale), ``*`` appended for a point of another code (label ``... @code``); ``""``
-    for the standard setting (Quad4R, penalty scale 10, the main code)."""
+    (penalty scale), ``"m×1.5"`` (mass scaling), ``*`` appended for a point of another code
+    (label ``... @code``); ``""`` for the standard setting (Quad4R, penalty scale 10, no mass
+    scaling, the main code)."""
     extra = point["label"].split(" mm", 1)[-1]
     words = [w for w in extra.split() if not w.startswith("@")]
-    short = " ".join(w.replace("penalty", "pen.") for w in words)
+    short = " ".join(w.replace("penalty", "pen.").replace("mass×", "m×") for w in words)
     return short + ("*" if "@" in extra else "")
 
 
