@@ -331,7 +331,9 @@ def test_auto_takes_the_choosers_integrator_mesh_and_increments(chooser):
     assert chooser == [(0.1, "elastic15000", 0.05, True, 2)]     # priced for the run's 2 cycles
     assert fidelity == {"requested": "auto", "integrator": "implicit", "mesh_size_m": 0.03,
                         "increments_per_cycle": 10, "reason": "a test choice",
-                        "expected_error": 0.01, "expected_wall_s": 3.0, "overridden": []}
+                        "expected_error": 0.01, "expected_wall_s": 3.0, "mass_scaling": 1.0,
+                        "overridden": []}
+    assert inputs["mass_scaling"] == 1.0                      # implicit: none
     # 10 increments a cycle, fewer than the 20 outputs: one output per increment
     assert (inputs["integrator"], inputs["integrator_requested"], inputs["mesh_size_m"],
             inputs["increments_per_cycle"], inputs["accuracy_target"]) == (
@@ -344,6 +346,19 @@ def test_auto_takes_the_choosers_integrator_mesh_and_increments(chooser):
     assert (inputs["mesh_size_m"], inputs["increments_per_cycle"]) == (0.02, 60)
     assert sampling_of(inputs) == sampling
     assert fidelity["overridden"] == ["mesh_size_m", "increments_per_cycle"]
+
+
+def test_auto_takes_the_choosers_mass_scaling_unless_given(monkeypatch):
+    chosen = Fidelity("explicit", 0.03, None, "a test choice", 0.01, 3.0, 1.5)
+    monkeypatch.setitem(sys.modules, "seatfem.study.fidelity",
+                        types.SimpleNamespace(choose_fidelity=lambda *a, **k: chosen))
+    sampling = Sampling.for_mode(True)
+    _, inputs, fidelity = prepare_inputs(None, "saf6060", 50.0, 2, None, None,
+                                         Options("auto"), True, sampling)
+    assert inputs["mass_scaling"] == fidelity["mass_scaling"] == 1.5
+    _, inputs, fidelity = prepare_inputs(None, "saf6060", 50.0, 2, None, None,
+                                         Options("auto", mass_scaling=1.0), True, sampling)
+    assert inputs["mass_scaling"] == 1.0 and fidelity["overridden"] == ["mass_scaling"]
 
 
 def test_auto_run_records_the_choice(chooser, tmp_path):

@@ -338,7 +338,8 @@ for case in CASES:
     runs = [p for p in measured(foam, case)["points"] if standard(p) and p["errors"].get(FIGURE, 0.0) > 0.0]
     for size in sorted({p["mesh_size_m"] for p in runs}, reverse=True):
         mine = [p for p in runs if p["mesh_size_m"] == size]
-        explicit = [p["errors"][FIGURE] for p in mine if p["integrator"] == "explicit"]
+        explicit = [p["errors"][FIGURE] for p in mine
+                    if p["integrator"] == "explicit" and p.get("mass_scaling", 1.0) == 1.0]
         hht = min((p for p in mine if p["integrator"] == "implicit"), key=lambda p: p["errors"][FIGURE], default=None)
         print(f"{case:>2s} Hz, {size * 1e3:2g} mm: explicit "
               + (f"{explicit[0]:.2%}" if explicit else "not run")
@@ -462,7 +463,7 @@ for ax, cushion in zip(axes, CUSHIONS):
     colour_of = {m.size_m: c for m, c in zip(meshes, MESH_COLOURS)}
     for case in CASES:
         for p in measured(cushion, case)["points"]:
-            if (not standard(p) or p["cycle_cost_s"] is None
+            if (not standard(p) or p["cycle_cost_s"] is None or p.get("mass_scaling", 1.0) != 1.0
                     or (p["integrator"] == "implicit" and p["increments_per_cycle"] != 20)):
                 continue
             ax.loglog(float(case), p["cycle_cost_s"], "o" if p["integrator"] == "explicit" else "^",
@@ -642,7 +643,8 @@ for (f, cushion), c in choices.items():
     for at in {table(cushion.value).band(f).frequency_hz, f}:
         for p in measured(cushion, f"{at:g}")["points"]:
             if (p["integrator"] == c.integrator and standard(p) and math.isclose(p["mesh_size_m"], c.mesh_size_m)
-                    and p["increments_per_cycle"] == c.increments_per_cycle and FIGURE in p["errors"]):
+                    and p["increments_per_cycle"] == c.increments_per_cycle
+                    and p.get("mass_scaling", 1.0) == c.mass_scaling and FIGURE in p["errors"]):
                 checked[cushion, at] = (p["label"], p["errors"][FIGURE])
 for (cushion, at), (label, error) in sorted(checked.items(),
                                            key=lambda item: (item[0][1], CUSHIONS.index(item[0][0]))):
