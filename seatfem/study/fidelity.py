@@ -3,8 +3,8 @@
 The rule, in one sentence: **of the settings measured on the cushion at the nearest study
 frequency at or above the drive's, take the cheapest whose error on the B amplitude is within
 the target — or within the reference's own uncertainty there when that is larger — pricing
-central differences by simulated time over the stable step and HHT-α by its measured cost per
-cycle.**
+central differences by simulated time over the stable step (mass-scaled: its own step) and HHT-α
+by its measured cost per cycle.**
 
 Why two prices. Central differences must resolve the fastest wave in the smallest element, so
 one cycle costs ``(1/f)/Δt_stable`` increments whatever the drive does; HHT-α is unconditionally
@@ -35,13 +35,14 @@ is set by a few small muscle elements at the IT's edge (on the 12 mm mesh the sm
 step is 2.9e-5 s, the median 1.0e-4 s); scaling the density of every element whose step is below
 ``k`` times the smallest by ``(Δt_target/Δt_e)²`` (:class:`~seatfem.integrators.MassScaling`)
 raises the step by nearly ``k`` for an added mass that the run's summary reports (at ``k = 1.5``
-0.03–0.05 kg on the 12 mm mesh and 0.16 kg on the 30 mm one, of a 96 kg seat model), most of it next
-to the 27 kg IT. The tables offer ``k = 1.5``: ``k = 2`` halves the increments, but over the
-study's 50 cycles it moved the B amplitude of SAF 6060 at 50 Hz by 2.7 %, which the 6-cycle
-points did not show (``bench/speed_accuracy_tables.py``). A mass-scaled setting is measured like the others (its own error against the
-reference) and priced by its own step; where the added inertia moves the B amplitude too far
-(the elastic cushions at 50 Hz lose contact under the IT every cycle, and there the amplitude is
-sensitive to anything) the unscaled setting stays the cheaper one that meets the target.
+0.03–0.05 kg on the 12 mm mesh and 0.16 kg on the 30 mm one, of a 96 kg seat model), most of it
+next to the 27 kg IT. A mass-scaled setting is measured like the others (its own error against
+the reference) and priced by its own step; where the added inertia moves the B amplitude too far
+(Elastic 15000 at 50 Hz: 7.3 % against the 7.1 % its reference allows) the unscaled setting
+stays the cheapest that meets the target. The tables
+offer ``k = 1.5`` only: ``k = 2`` halves the increments, but over the study's 50 cycles it moved
+the B amplitude of SAF 6060 at 50 Hz by 2.7 %, which its 6-cycle point had not shown
+(``bench/speed_accuracy_tables.py``).
 
 The numbers live in :mod:`seatfem.study.fidelity_tables`, one table per cushion: ``python bench/speed_accuracy_reference.py --set all --cushion all`` runs the
 points (6 cycles each; the B amplitude over the last 3), ``python bench/speed_accuracy.py``
