@@ -163,10 +163,14 @@ def errors(runs, refs, cushion: str, main_code: str | None = None) -> dict:
     return out
 
 
+#: What makes two runs the same point, mass scaling aside.
+SAME_POINT = ("cushion", "frequency_hz", "integrator", "mesh_size_m", "increments_per_cycle",
+              "element", "penalty_scale", "cycles")
+
+
 def code_speed(every, main_code: str) -> dict:
     """CPU time of the same point on each other code over its time on ``main_code``."""
-    keys = ("cushion", "frequency_hz", "integrator", "mesh_size_m", "increments_per_cycle",
-            "element", "penalty_scale", "cycles", "mass_scaling")
+    keys = SAME_POINT + ("mass_scaling",)
     out = {}
     for r in every:
         same = [m for m in every if m.get("code") == main_code and r.get("code") != main_code
@@ -210,10 +214,6 @@ def cost_fits(runs, cushion: str) -> dict:
         c = [r["settle_cpu_s"] for r in settle]
         fits["settle"] = {**_power_fit([r["mesh_size_m"] for r in settle], c), "cost_s": c}
     return fits
-
-
-SAME_POINT = ("cushion", "frequency_hz", "integrator", "mesh_size_m", "increments_per_cycle",
-              "element", "penalty_scale", "cycles")
 
 
 def rescaled_to_main(every: list[dict], main_code: str) -> list[dict]:

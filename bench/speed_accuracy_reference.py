@@ -38,7 +38,8 @@ the wall time on an idle core, the benches pinning BLAS to one thread). The sett
 is the run's CPU time up to its first vibration output, less one output interval's share.
 
 Run: ``nice -n 10 python bench/speed_accuracy_reference.py --set reference`` (or ``sweep``,
-``all``, ``variants``, ``controls``, ``mass-scaling``; ``--reverse`` for a second sweep sharing the file).
+``all``, ``variants``, ``controls``, ``mass-scaling``; ``--reverse`` for a second sweep sharing
+the file).
 """
 
 from __future__ import annotations
