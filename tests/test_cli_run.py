@@ -92,6 +92,16 @@ def test_bad_input_exits_2_with_one_line(tmp_path, args, words):
     one_error_line(result, words)
 
 
+def test_mass_scaling_from_the_command_line_reaches_the_run(tmp_path):
+    result = run_cli("--quick", "--cycles", "1", "--frequency", "50", "--mass-scaling", "1.5",
+                     "--no-progress", "--out", str(tmp_path))
+    assert result.returncode == 0, result.stderr[-2000:]
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["inputs"]["mass_scaling"] == 1.5
+    assert summary["step_sizes"]["vibration"]["added_mass_kg"] > 0.0
+    assert "mass_scaling = 1.5" in (tmp_path / "scene.toml").read_text()
+
+
 def test_auto_runs_the_choosers_fidelity(tmp_path):
     from seatfem.study.fidelity import choose_fidelity
 

@@ -165,3 +165,12 @@ def test_no_measured_setting_claims_to_be_exact():
     """The reference runs are not offered: their error is not measured."""
     assert all(s.error > 0 for t in TABLES.values() for band in t.bands.values()
                for s in band.settings)
+
+
+def test_the_tables_offer_no_mass_scaling_but_1_5():
+    """Factor 2 was measured but moved a 50-cycle result by 2.7 % (bench/speed_accuracy_tables.py,
+    OFFERED_MASS_SCALING): the tables offer 1 and 1.5 only, and 1.5 only to explicit settings."""
+    offered = {(s.integrator, s.mass_scaling) for t in TABLES.values()
+               for band in t.bands.values() for s in band.settings}
+    assert {k for _, k in offered} == {1.0, 1.5}
+    assert ("implicit", 1.5) not in offered
