@@ -44,7 +44,8 @@ import numpy as np
 from seatfem.study.richardson import richardson
 from speed_accuracy_reference import (CUSHIONS, RESULTS, STEADY_CYCLES, identity, load_runs,
                                       reference_points, run_missing, sweep_points)
-from speed_accuracy_tables import cost_scale, fidelity_tables, goals, study_estimate
+from speed_accuracy_tables import (OFFERED_MASS_SCALING, cost_scale, fidelity_tables, goals,
+                                   study_estimate)
 
 OUT = RESULTS.parent / "speed_accuracy.json"
 #: Figures compared per vibration case and for the settle.
@@ -271,6 +272,7 @@ def analyse(every: list[dict]) -> dict:
     result = {"target": 0.02, "cycles": _cycles(runs), "steady_cycles": STEADY_CYCLES,
               "load_average_now": os.getloadavg(),
               "main_code": main_code, "code_speed": code_speed(every, main_code),
+              "offered_mass_scaling": list(OFFERED_MASS_SCALING),
               "cushions": cushions,
               "command": "python bench/speed_accuracy_reference.py --set all --cushion all && "
                          "python bench/speed_accuracy.py"}

@@ -39,10 +39,9 @@ raises the step by nearly ``k`` for an added mass that the run's summary reports
 next to the 27 kg IT. A mass-scaled setting is measured like the others (its own error against
 the reference) and priced by its own step; where the added inertia moves the B amplitude too far
 (Elastic 15000 at 50 Hz: 7.3 % against the 7.1 % its reference allows) the unscaled setting
-stays the cheapest that meets the target. The tables
-offer ``k = 1.5`` only: ``k = 2`` halves the increments, but over the study's 50 cycles it moved
-the B amplitude of SAF 6060 at 50 Hz by 2.7 %, which its 6-cycle point had not shown
-(``bench/speed_accuracy_tables.py``).
+stays the cheapest that meets the target. The tables offer ``k = 1.5`` only: ``k = 2`` halves
+the increments, but over the study's 50 cycles it moved the B amplitude of SAF 6060 at 50 Hz by
+2.7 %, which its 6-cycle point had not shown (``bench/speed_accuracy_tables.py``).
 
 The numbers live in :mod:`seatfem.study.fidelity_tables`, one table per cushion: ``python bench/speed_accuracy_reference.py --set all --cushion all`` runs the
 points (6 cycles each; the B amplitude over the last 3), ``python bench/speed_accuracy.py``

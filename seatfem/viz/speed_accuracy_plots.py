@@ -231,17 +231,22 @@ def case_caption(data: dict, where: str, what: str, panels: list[CushionPanel],
     return (f"{where}. References of the {what}: {_references(panels)}. "
             f"{runs}, one run each; errors below {ERROR_FLOOR:.1%} (ref.: the reference run "
             "itself, error 0) drawn at that floor; fronts over the main code's points; CPU time "
-            "of one core (the wall time on an idle core)." + _mass_scaled(panels)
+            "of one core (the wall time on an idle core)." + _mass_scaled(data, panels)
             + _other_codes(data, panels))
 
 
-def _mass_scaled(panels: list[CushionPanel]) -> str:
-    """A sentence on the drawn mass-scaled points (``m×k``), if any."""
-    if not any(p.get("mass_scaling", 1.0) != 1.0 for panel in panels for p in panel.points):
+def _mass_scaled(data: dict, panels: list[CushionPanel]) -> str:
+    """A sentence on the drawn mass-scaled points (``m×k``), if any, naming the factors the
+    fidelity tables do not offer (``offered_mass_scaling`` of the record)."""
+    drawn = {p.get("mass_scaling", 1.0) for panel in panels for p in panel.points} - {1.0}
+    if not drawn:
         return ""
+    offered = set(data.get("offered_mass_scaling", drawn))
+    hidden = sorted(drawn - offered)
     return (" m×k: explicit with mass scaling (every element's step at least k times the "
-            "smallest), priced by the main code's unscaled point and its ratio of increments; "
-            "k = 2 is measured, not offered to the chooser.")
+            "smallest), priced by the main code's unscaled point and its ratio of increments"
+            + (f"; k = {', '.join(f'{k:g}' for k in hidden)} measured, not offered to the "
+               "chooser." if hidden else "."))
 
 
 def speed_accuracy_figures(out: Path, quick: bool = False,
