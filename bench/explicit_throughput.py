@@ -27,8 +27,12 @@ drifted from fresh ones at the end of the run (``bulk_viscosity_scale_drift``, r
 ``bench/material_throughput.py``), so that large temporaries reuse heap memory instead of
 fresh pages; the JSON says which allocator setting gave the figures.
 
+``--dtype float32`` builds the bodies with single-precision force paths (see
+:class:`seatfem.model.Body`); the default is float64.
+
 Run: ``python bench/explicit_throughput.py [--elements 1000,10000,50000,100000]
-[--increments 40] [--repeats 3] [--tuned-malloc]``. The last line printed is one JSON object.
+[--increments 40] [--repeats 3] [--tuned-malloc] [--dtype float64|float32]``. The last line
+printed is one JSON object.
 """
 
 from __future__ import annotations
@@ -79,10 +83,13 @@ def stacked_mesh(n_elements: int, width: float = 0.5, cushion: float = 0.08,
     return Mesh(points, blocks, node_sets, side_sets)
 
 
-def build(n_elements: int):
+def build(n_elements: int, dtype=np.float64):
+    """The cushion-and-muscle model of ``n_elements`` whose bodies run their force path in
+    ``dtype`` (see :class:`seatfem.model.Body`)."""
     mesh = stacked_mesh(n_elements)
     foam, tissue = saf6060(), muscle()
-    bodies = [Body(mesh, "cushion", Quad4R(), foam), Body(mesh, "muscle", Quad4R(), tissue)]
+    bodies = [Body(mesh, "cushion", Quad4R(), foam, dtype=dtype),
+              Body(mesh, "muscle", Quad4R(), tissue, dtype=dtype)]
     cell = float(np.sqrt(mesh.areas().min()))
     modulus = foam.bulk_modulus + 4.0 / 3.0 * foam.shear_modulus       # instantaneous
     contact = PenaltyContact(mesh.node_sets["cushion_top"], mesh.side_sets["muscle_bottom"],
@@ -170,14 +177,14 @@ def breakdown(model, state, repeats: int) -> dict[str, float]:
     parts = {"model_internal_force": median_seconds(lambda: model.internal_force(q, v, dt, s), repeats, warm_up=True)}
     material = bodies = kinematics = at_rest = scatter = 0.0
     for body, body_state in zip(model.bodies, s.bodies):
-        F = deformation_gradients(body, u)
+        F = deformation_gradients(body, u).astype(body.dtype)
         material += median_seconds(
             lambda: body.material.first_piola_kirchhoff(F, body_state.material, dt), repeats,
             warm_up=True)
         bodies += body_call(body, u, w, dt, body_state, repeats)
         kinematics += median_seconds(lambda: body.deformation_gradient(u), repeats, warm_up=True)
         at_rest += median_seconds(lambda: body.internal_force(u, None, dt, body_state), repeats, warm_up=True)
-        fe = np.ones((2,) + body.cells.T.shape)
+        fe = np.ones((2,) + body.cells.T.shape, dtype=body.dtype)
         scatter += median_seconds(lambda: body.scatter.vector(fe), repeats, warm_up=True)
     contact = sum(median_seconds(lambda: c.force(x, dt, cs), repeats, warm_up=True)
                   for c, cs in zip(model.contacts, s.contacts))
@@ -218,19 +225,19 @@ def settle_into_contact(model, integrator, start, dt: float, chunk: int = 100,
     raise RuntimeError(f"no contact after {max_chunks * chunk} settling increments")
 
 
-def settled_model(n_elements: int):
+def settled_model(n_elements: int, dtype=np.float64):
     """``(model, integrator, start, settled, dt)``: :func:`build`'s model of ``n_elements``, the
     ``CentralDifference`` (stable step re-estimated every 100 increments) that settles it into
     contact, its initial and settled states, and the step (safety factor × the stable step)."""
-    model = build(n_elements)
+    model = build(n_elements, dtype)
     start = initial_state(model)
     dt = CentralDifference().safety_factor * model.stable_time_step(start.q, start.system_state)
     cd = CentralDifference(reestimate_every=100)
     return model, cd, start, settle_into_contact(model, cd, start, dt), dt
 
 
-def run(n_elements: int, increments: int, repeats: int) -> dict[str, float]:
-    model, cd, start, settled, dt = settled_model(n_elements)
+def run(n_elements: int, increments: int, repeats: int, dtype=np.float64) -> dict[str, float]:
+    model, cd, start, settled, dt = settled_model(n_elements, dtype)
     n_el = sum(b.n_elements for b in model.bodies)
     samples, cpu_samples, shares = [], [], []
     for _ in range(repeats):   # the difference of two run lengths removes the start-up cost
@@ -279,11 +286,14 @@ def main() -> None:
     parser.add_argument("--increments", type=int, default=40)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--tuned-malloc", action="store_true")
+    parser.add_argument("--dtype", choices=("float64", "float32"), default="float64",
+                        help="floating-point type of the bodies' force path (default float64)")
     args = parser.parse_args()
     if args.tuned_malloc:
         from material_throughput import tune_malloc   # the bench folder is on sys.path
         tune_malloc()
-    rows = [run(int(n), args.increments, args.repeats) for n in args.elements.split(",")]
+    dtype = np.dtype(args.dtype)
+    rows = [run(int(n), args.increments, args.repeats, dtype) for n in args.elements.split(",")]
     for r in rows:
         print(f"{r['n_elements']:7d} elements: {r['us_per_element_cycle']:.3f} µs/element-cycle "
               f"(process CPU time {r['cpu_us_per_element_cycle']:.3f}) "
@@ -318,7 +328,8 @@ def main() -> None:
     summary = {"growth_exponent": exponent, "growth_exponent_from_10k": exponent_large,
                "fixed_ms_per_increment": 1e3 * float(fixed),
                "us_per_element_cycle_fitted": 1e6 * float(per_element),
-               "tuned_malloc": bool(args.tuned_malloc), "load_average_1min": os.getloadavg()[0]}
+               "tuned_malloc": bool(args.tuned_malloc), "dtype": args.dtype,
+               "load_average_1min": os.getloadavg()[0]}
     for r in rows:
         tag = f"n{r['n_elements']}"
         summary.update({f"{key}_{tag}": value for key, value in r.items() if key != "n_elements"})

@@ -48,15 +48,17 @@ STRESS_BLOCK: int | None = None
 TANGENT_BLOCK: int | None = 4096
 
 
-def component_major_zeros(points: tuple[int, ...], components: tuple[int, ...]) -> np.ndarray:
-    """Zeros of shape ``points + components`` stored with the points innermost.
+def component_major_zeros(points: tuple[int, ...], components: tuple[int, ...],
+                          dtype=np.float64) -> np.ndarray:
+    """Zeros of shape ``points + components`` stored with the points innermost (of ``dtype``:
+    the kernels keep the floating-point type of their input F, see :mod:`seatfem.model.body`).
 
     >>> P = component_major_zeros((5,), (3, 3))
     >>> P.shape, P[:, 0, 1].flags.c_contiguous
     ((5, 3, 3), True)
     """
     c, p = len(components), len(points)
-    storage = np.zeros(tuple(components) + tuple(points))
+    storage = np.zeros(tuple(components) + tuple(points), dtype=dtype)
     return storage.transpose(tuple(range(c, c + p)) + tuple(range(c)))   # (np.moveaxis is slower)
 
 
@@ -65,8 +67,8 @@ def _output_like_block(result: np.ndarray, n: int) -> np.ndarray:
     (component-major and zero-filled when the block's points are innermost in memory, else
     uninitialised: the blocks write every entry)."""
     if result.ndim > 1 and result.strides[0] == result.itemsize and result.shape[0] > 1:
-        return component_major_zeros((n,), result.shape[1:])
-    return np.empty((n,) + result.shape[1:])
+        return component_major_zeros((n,), result.shape[1:], result.dtype)
+    return np.empty((n,) + result.shape[1:], dtype=result.dtype)
 
 
 def _map_field(value, function):
@@ -84,6 +86,18 @@ def _map_state(state, function):
         return None
     return dataclasses.replace(state, **{f.name: _map_field(getattr(state, f.name), function)
                                          for f in dataclasses.fields(state)})
+
+
+def state_as(state, dtype):
+    """``state`` (a material state dataclass, or None) with its arrays of floating-point type
+    ``dtype``; arrays that already have it are kept, not copied.
+
+    >>> from seatfem.materials.viscoelastic import ViscoelasticState
+    >>> s = ViscoelasticState(np.zeros((2, 6)), None, (np.zeros((2, 6)),))
+    >>> state_as(s, np.float32).arms[0].dtype
+    dtype('float32')
+    """
+    return _map_state(state, lambda x: x.astype(dtype, copy=False))
 
 
 def _store(out, result, block):

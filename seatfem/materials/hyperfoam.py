@@ -15,6 +15,8 @@ tends to ``Σ_i μ_i λ^(α_i − 2)`` as Δ → 0.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from seatfem.errors import InputError, check_range
@@ -49,8 +51,10 @@ class Hyperfoam(Hyperelastic):
             check_range(f"beta[{i}]", beta[i], -1.0 / 3.0, low_open=True)
         check_range("sum(mu) (the shear modulus)", float(mu.sum()), 0.0, low_open=True)
         self.mu, self.alpha, self.beta = mu, alpha, beta
+        # Python floats, not numpy scalars, so that float32 stretches stay float32
+        self._terms = [(float(m), float(a), float(b)) for m, a, b in zip(mu, alpha, beta)]
         # terms that share an exponent share their λ^α: coefficients Σ 2μ_i/α_i per unique α
-        self._alphas = np.unique(alpha)
+        self._alphas = [float(a) for a in np.unique(alpha)]
         self._alpha_coef = [float(np.sum(2.0 * mu[alpha == a] / a)) for a in self._alphas]
 
     @property
@@ -62,16 +66,15 @@ class Hyperfoam(Hyperelastic):
         return float(np.sum(2.0 * self.mu * (1.0 / 3.0 + self.beta)))
 
     def principal_response(self, lam, log_lam, J, log_J, *, pairs=PAIRS, tangent=False):
-        powers = [[np.exp(a * e) for e in log_lam] for a in self._alphas]        # λ_a^α
-        volume = [(2.0 * m / a) * np.exp((-a * b) * log_J)
-                  for m, a, b in zip(self.mu, self.alpha, self.beta)]
+        powers = [[_exp(a * e) for e in log_lam] for a in self._alphas]           # λ_a^α
+        volume = [(2.0 * m / a) * np.exp((-a * b) * log_J) for m, a, b in self._terms]
         pressure_like = _total(volume)
         tau = tuple(_total([c * p[k] for c, p in zip(self._alpha_coef, powers)]) - pressure_like
                     for k in range(3))
         theta = tuple(self._divided_difference(lam, log_lam, powers, a, b) for a, b in pairs)
         dtau = None
         if tangent:
-            vol = _total([v * a * b for v, a, b in zip(volume, self.alpha, self.beta)])
+            vol = _total([v * a * b for v, (_, a, b) in zip(volume, self._terms)])
             diag = [_total([(c * al) * p[k] for c, p, al in zip(self._alpha_coef, powers, self._alphas)])
                     for k in range(3)]
             dtau = tuple(tuple(diag[a] + vol if a == b else vol for b in range(3)) for a in range(3))
@@ -97,10 +100,16 @@ class Hyperfoam(Hyperelastic):
 
     def principal_energy(self, lam, log_lam, J, log_J):
         W = 0.0
-        for m, a, b in zip(self.mu, self.alpha, self.beta):
+        for m, a, b in self._terms:
             volumetric = np.expm1(-a * b * log_J) / b if b != 0.0 else -a * log_J
             W = W + 2.0 * m / a**2 * (sum(np.exp(a * e) for e in log_lam) - 3.0 + volumetric)
         return W
+
+
+def _exp(x):
+    """``exp(x)``: a Python float for a float (λ₃ = 1 of plane strain), so that it does not turn
+    float32 arrays it meets into float64 as a numpy scalar would."""
+    return math.exp(x) if isinstance(x, float) else np.exp(x)
 
 
 def _total(terms: list):

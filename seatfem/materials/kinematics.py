@@ -81,7 +81,7 @@ def expm1_over(d: np.ndarray, p: float) -> np.ndarray:
 
 def _norm(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """``√(x² + y²)`` in three whole-array operations (``np.hypot`` is several times slower)."""
-    out = np.multiply(x, x, out=np.empty(np.shape(x)))
+    out = np.multiply(x, x, out=np.empty(np.shape(x), dtype=np.result_type(x)))
     out += y * y
     return np.sqrt(out, out=out)
 
@@ -111,7 +111,7 @@ class PlaneStrainKinematics:
         a, b, c, d = (flat[..., k].copy() for k in (0, 1, 3, 4))
         self.a, self.b, self.c, self.d = a, b, c, d
         # every line is a few whole-array operations: the stress call's hot path
-        E, H, K, G = (np.empty(F.shape[:-2]) for _ in range(4))   # arrays even for one F
+        E, H, K, G = (np.empty(F.shape[:-2], dtype=F.dtype) for _ in range(4))   # arrays even for one F
         for x, (first, op, second) in zip((E, H, K, G), ((a, np.add, d), (c, np.subtract, b),
                                                          (a, np.subtract, d), (c, np.add, b))):
             op(first, second, out=x)

@@ -77,7 +77,7 @@ def plane_strain_stress(kin, r: PrincipalResponse, out: np.ndarray | None = None
     DP = (r.theta[0] * (lam1 + lam2) * lam2 - tau2) / lam12
     alpha = 0.5 * (P1 + P2) / kin.Q - DP
     if out is None:
-        P = component_major_zeros(np.shape(lam1), (3, 3))
+        P = component_major_zeros(np.shape(lam1), (3, 3), np.result_type(lam1))
     else:
         P = out
         P.fill(0.0)

@@ -26,16 +26,17 @@ def to_voigt(S: np.ndarray) -> np.ndarray:
 
 def from_voigt(v: np.ndarray) -> np.ndarray:
     """(..., 6) → symmetric (..., 3, 3)."""
-    S = np.empty(v.shape[:-1] + (3, 3))
+    S = np.empty(v.shape[:-1] + (3, 3), dtype=v.dtype)
     for k, (i, j) in enumerate(VOIGT):
         S[..., i, j] = S[..., j, i] = v[..., k]
     return S
 
 
-def _zeros(points, components, out):
-    """Zeros ``points + components`` (component-major, see :mod:`.blocks`), or ``out`` zeroed."""
+def _zeros(points, components, out, dtype):
+    """Zeros ``points + components`` of ``dtype`` (component-major, see :mod:`.blocks`), or
+    ``out`` zeroed."""
     if out is None:
-        return component_major_zeros(points, components)
+        return component_major_zeros(points, components, dtype)
     out.fill(0.0)
     return out
 
@@ -63,7 +64,7 @@ def plane_pull_back(kin, r: PrincipalResponse, split: bool, out=(None, None)):
     w /= J
     cross = np.multiply(a, b)
     cross += c * d
-    S0 = _zeros(np.shape(J), (6,), out[0])
+    S0 = _zeros(np.shape(J), (6,), out[0], J.dtype)
     _combine(DP, w, d, E, b, H, np.subtract, S0[..., 0])    # D_P + w (d E − b H)
     _combine(DP, w, a, E, c, H, np.add, S0[..., 1])         # D_P + w (a E + c H)
     S0[..., 2] = tau3
@@ -73,7 +74,7 @@ def plane_pull_back(kin, r: PrincipalResponse, split: bool, out=(None, None)):
         return S0, None
     mean = (tau1 + tau2 + tau3) * (1.0 / 3.0)
     m = mean / (J * J)
-    S_vol = _zeros(np.shape(J), (6,), out[1])
+    S_vol = _zeros(np.shape(J), (6,), out[1], J.dtype)
     S_vol[..., 0] = m * (d * d + b * b)
     S_vol[..., 1] = m * (a * a + c * c)
     S_vol[..., 2] = mean
@@ -83,7 +84,7 @@ def plane_pull_back(kin, r: PrincipalResponse, split: bool, out=(None, None)):
 
 def _combine(base, weight, x1, y1, x2, y2, op, out):
     """``out = base + weight · op(x1 y1, x2 y2)`` written into ``out`` (a strided column)."""
-    t = np.multiply(x1, y1, out=np.empty(np.shape(out)))
+    t = np.multiply(x1, y1, out=np.empty(np.shape(out), dtype=out.dtype))
     op(t, x2 * y2, out=t)
     t *= weight
     np.add(base, t, out=out)
@@ -109,7 +110,7 @@ def push_forward(kin, S: np.ndarray, out=None) -> np.ndarray:
         return P if out is None else out
     a, b, c, d = kin.a, kin.b, kin.c, kin.d
     xx, yy, zz, xy = S[..., 0], S[..., 1], S[..., 2], S[..., 5]
-    P = _zeros(np.shape(kin.J), (3, 3), out)
+    P = _zeros(np.shape(kin.J), (3, 3), out, kin.J.dtype)
     for (i, j), (f1, s1, f2, s2) in zip(((0, 0), (0, 1), (1, 0), (1, 1)),
                                          ((a, xx, b, xy), (a, xy, b, yy), (c, xx, d, xy), (c, xy, d, yy))):
         column = P[..., i, j]                              # P_ij = F_i1 S_1j + F_i2 S_2j

@@ -97,7 +97,7 @@ class Viscoelastic(Material):
         self._merged = bool(np.array_equal(g, k))
         long_term = moduli == "long-term"
         #: factors from the base response to the instantaneous one
-        self.instantaneous_factors = ((1.0 / (1.0 - g.sum()), 1.0 / (1.0 - k.sum())) if long_term
+        self.instantaneous_factors = ((1.0 / (1.0 - self._sum_g), 1.0 / (1.0 - self._sum_k)) if long_term
                                       else (1.0, 1.0))
 
     @property
@@ -156,7 +156,7 @@ class Viscoelastic(Material):
         if not self._merged:
             change_vol = S_vol - state.volumetric
             S += (self._sum_g - self._sum_k) * S_vol
-        history = np.zeros(S0.shape) if with_history else None
+        history = np.zeros(S0.shape, dtype=S0.dtype) if with_history else None
         for i, (g, k) in enumerate(zip(self._g, self._k)):
             old = state.arms[i]
             new = np.multiply(old, a[i], out=None if out is None else out[i])

@@ -14,6 +14,14 @@ element index last (see :mod:`.element_kernels`), while the tangent is one batch
 ``K_e = Σ_q dV Bᵀ A B``.
 The lumped mass is HRZ (diagonal of the consistent mass, scaled per element to its mass
 ``ρ A_e t``), so it sums to ``ρ · A · thickness`` and stays positive for quadratic elements.
+
+**Precision.** ``dtype=np.float32`` runs the force path — gather, F, material, bulk viscosity,
+hourglass, element forces — in single precision, as explicit codes offer for large models: half
+the memory traffic of each array operation, and numpy's vectorised single-precision exp and
+log. Nodal forces come back as float64, and the integrator's u, v, a and energies stay float64.
+Stresses agree with double precision to a few parts in 10⁶ of their largest value; the
+tangent (implicit integrators) needs float64. Measured in ``bench/explicit_throughput.py
+--dtype`` and ``bench/precision_check.py``.
 """
 
 from __future__ import annotations
@@ -21,7 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from seatfem.elements import Element, Quad4R
-from seatfem.errors import check_range
+from seatfem.errors import InputError, check_range
 from seatfem.model.body_state import BodyState
 from seatfem.model.bulk_viscosity import BulkViscosity
 from seatfem.model.bulk_viscosity_kernels import (add_pressure_stress, damping_matrices,
@@ -32,6 +40,7 @@ from seatfem.model.element_kernels import (component_major, corner_areas, elemen
                                            plane_strain_identity, weighted_stress)
 from seatfem.model.kinematics import (check_orientation, gradient_operator, inv2,
                                       reference_geometry)
+from seatfem.materials.blocks import state_as
 from seatfem.model.scatter import Scatter
 from seatfem.model.time_step import (eigenvalue_time_steps, quad_time_steps,
                                      triangle_time_steps, viscous_reduction)
@@ -54,15 +63,19 @@ class Body:
         Default ``BulkViscosity()`` (b₁ = 0.06, b₂ = 1.2, wave speed and element length
         re-evaluated every 10 calls and kept in the state in between); None switches it off.
         It only acts when the velocity is nonzero, so static solutions are unaffected.
+    dtype : numpy.float64 (default) or numpy.float32
+        Floating-point type of the force path (see "Precision" in the module docstring);
+        float32 is for explicit runs only: :meth:`tangent` refuses it.
     """
 
     def __init__(self, mesh, part: str, element: Element, material, thickness: float = 1.0,
-                 bulk_viscosity: BulkViscosity | None = BulkViscosity()):
+                 bulk_viscosity: BulkViscosity | None = BulkViscosity(), *, dtype=np.float64):
         block = mesh.block(part)
         element.check_cells(block.cell_type, block.cells)
         self.part, self.element, self.material = part, element, material
         self.thickness = check_range("thickness", thickness, 0.0, low_open=True)
         self.bulk_viscosity = bulk_viscosity
+        self.dtype = _force_path_dtype(dtype)
         self.cells = np.asarray(block.cells, dtype=np.int64)
         self.n_points = mesh.n_points
         self.nodes = np.unique(self.cells)
@@ -78,20 +91,19 @@ class Body:
         self.gradients, self.volumes = geometry.gradients, geometry.volumes
         # component-major copies for the hot path (see element_kernels)
         self._gather_index = gather_index(np.ascontiguousarray(self.cells.T))  # (2, n_en, n_el)
-        self._gradients_t = component_major(self.gradients)               # (2, n_qp, n_en, n_el)
-        self._volumes_t = component_major(self.volumes)                   # (n_qp, n_el)
-        self._reference_t = component_major(self.reference)               # (2, n_en, n_el)
+        self._gradients_t, self._volumes_t, self._reference_t = (
+            component_major(a).astype(self.dtype, copy=False)           # (2, n_qp, n_en, n_el),
+            for a in (self.gradients, self.volumes, self.reference))     # (n_qp, n_el), (2, n_en, n_el)
         self._operator = None                                             # B, built on first use
         # work arrays of the force path, reused from call to call (they never leave the body)
         n_qp, n_en = self.volumes.shape[1], self.cells.shape[1]
-        self._grad_buffer = np.empty((2, 2, n_qp, self.n_elements))      # F, then Ḟ
-        self._F_buffer = plane_strain_identity(n_qp, self.n_elements)     # element-major F
-        self._rate_buffer = np.empty((2, 2, n_qp, self.n_elements))
-        self._stress_buffer = np.empty((2, 2, n_qp, self.n_elements))    # dV P
-        self._force_buffer = np.empty((2, n_en, self.n_elements))        # element forces
-        self._zero_rate = np.zeros(len(self.cells))
+        self._grad_buffer, self._rate_buffer, self._stress_buffer = (      # F then Ḟ, Ḟ, dV P
+            np.empty((2, 2, n_qp, self.n_elements), dtype=self.dtype) for _ in range(3))
+        self._F_buffer = plane_strain_identity(n_qp, self.n_elements, self.dtype)  # element-major F
+        self._force_buffer = np.empty((2, n_en, self.n_elements), dtype=self.dtype)  # element forces
+        self._zero_rate = np.zeros(len(self.cells), dtype=self.dtype)
         self._bv_coefficients = (None, None)      # (c_d, L_e, their pressure coefficients)
-        self.scatter = Scatter(self.cells, self.n_points)
+        self.scatter = Scatter(self.cells, self.n_points, self.dtype)
         self.density = float(material.density)
         self.element_mass = self._hrz_mass()                              # (n_el, n_en)
         self.hourglass = self._hourglass() if isinstance(element, Quad4R) else None
@@ -116,14 +128,14 @@ class Body:
         return HourglassControl(self.element.hourglass_vectors(self.reference, b),
                                 b, self.volumes[:, 0], self.element.hourglass,
                                 self.element.coefficient, m.shear_modulus, self.density,
-                                wave_speed)
+                                wave_speed, self.dtype)
 
     # ----------------------------------------------------------------------------- kinematics
     def _kinematics(self, u: np.ndarray):
         """``u_t (2, n_en, n_el)``, ``F (n_el, n_qp, 3, 3)``, its in-plane block component-major
         ``F2 (2, 2, n_qp, n_el)`` (a work array of the body: do not keep it) and ``J (n_qp,
         n_el)``; NumericalFailure if an element is inverted."""
-        u_t = gather(u, self._gather_index)
+        u_t = gather(u, self._gather_index, self.dtype)
         F2 = nodal_gradient(self._gradients_t, u_t, out=self._grad_buffer)
         F2[0, 0] += 1.0
         F2[1, 1] += 1.0
@@ -198,13 +210,14 @@ class Body:
     # ----------------------------------------------------------------------------- interface
     def initial_state(self) -> BodyState:
         shape = self.volumes.shape
-        return BodyState(self.material.initial_state(shape), np.zeros(self.n_elements))
+        return BodyState(state_as(self.material.initial_state(shape), self.dtype),
+                         np.zeros(self.n_elements, dtype=self.dtype))
 
     def internal_force(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState
                        ) -> tuple[np.ndarray, BodyState]:
         """``f_int (n_points, 2)`` in N and the trial state; ``u``, ``v`` are ``(n_points, 2)``."""
         u_t, F, F2, J = self._kinematics(u)
-        v_t = None if v is None else gather(v, self._gather_index)
+        v_t = None if v is None else gather(v, self._gather_index, self.dtype)
         P, mat_state = self.material.first_piola_kirchhoff(F, state.material, dt)
         fe, _, trial = self._forces(u_t, v_t, F, F2, J, P, mat_state, state)
         return self.scatter.vector(fe), trial
@@ -214,10 +227,13 @@ class Body:
         are CSR ``(2 n_points, 2 n_points)``.
 
         ``K`` is exact at rest; with motion it leaves out the dependence of the bulk-viscous
-        pressure on ``u`` (its velocity dependence is ``C``).
+        pressure on ``u`` (its velocity dependence is ``C``). Needs ``dtype`` float64.
         """
+        if self.dtype != np.float64:
+            raise InputError(f"dtype = {self.dtype.name} is not allowed for a tangent (body "
+                             f"{self.part!r}): must be float64; float32 is for explicit runs only")
         u_t, F, F2, J = self._kinematics(u)
-        v_t = None if v is None else gather(v, self._gather_index)
+        v_t = None if v is None else gather(v, self._gather_index, self.dtype)
         P, A, mat_state = self.material.stress_and_tangent(F, state.material, dt)
         fe, Ce, trial = self._forces(u_t, v_t, F, F2, J, P, mat_state, state, with_damping=True)
         if self._operator is None:            # B and Bᵀ with (q, m) merged: (n_el, 4 n_qp, 2 n_en)
@@ -285,3 +301,15 @@ class Body:
         s = np.einsum("eq,eqij->eij", w, self.cauchy_stress(u, state))
         d = s - np.trace(s, axis1=1, axis2=2)[:, None, None] * np.eye(3) / 3.0
         return np.sqrt(1.5 * np.einsum("eij,eij->e", d, d))
+
+
+def _force_path_dtype(dtype) -> np.dtype:
+    """``np.dtype(dtype)`` if it is float64 or float32; InputError naming ``dtype`` otherwise."""
+    try:
+        chosen = np.dtype(dtype)
+    except TypeError:
+        chosen = None
+    # (compared by name: a dtype compares equal to None, which numpy reads as float64)
+    if dtype is None or chosen is None or chosen.name not in ("float64", "float32"):
+        raise InputError(f"dtype = {dtype!r} is not allowed: must be numpy.float64 or numpy.float32")
+    return chosen

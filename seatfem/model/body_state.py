@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
+
+from seatfem.materials.blocks import state_as
 
 
 @dataclass(frozen=True)
@@ -40,3 +42,12 @@ class BodyState:
     wave_speed: np.ndarray | None = None
     element_length: np.ndarray | None = None
     wave_speed_age: int = 0
+
+    def astype(self, dtype) -> BodyState:
+        """This state with its arrays of floating-point type ``dtype`` (to hand a state to a body
+        of another ``dtype``; arrays that already have it are kept)."""
+        def cast(a):
+            return None if a is None else a.astype(dtype, copy=False)
+        return replace(self, material=state_as(self.material, dtype),
+                       volumetric_rate=cast(self.volumetric_rate), wave_speed=cast(self.wave_speed),
+                       element_length=cast(self.element_length))

@@ -36,15 +36,17 @@ def gather_index(cells_t: np.ndarray) -> np.ndarray:
     return 2 * cells_t[None] + np.arange(2)[:, None, None]
 
 
-def gather(w: np.ndarray, index: np.ndarray) -> np.ndarray:
-    """Nodal vectors ``w (n_points, 2)`` at the nodes of each element: ``(2, n_en, n_el)``;
-    ``index`` is :func:`gather_index` of the connectivity.
+def gather(w: np.ndarray, index: np.ndarray, dtype=np.float64) -> np.ndarray:
+    """Nodal vectors ``w (n_points, 2)`` at the nodes of each element: ``(2, n_en, n_el)`` of
+    floating-point type ``dtype``; ``index`` is :func:`gather_index` of the connectivity.
 
     >>> w = np.array([[0.0, 1.0], [2.0, 3.0], [4.0, 5.0]])
     >>> gather(w, gather_index(np.array([[2], [0]])))[:, :, 0].tolist()   # cell (2, 0)
     [[4.0, 0.0], [5.0, 1.0]]
     """
-    return np.take(w.reshape(-1), index)
+    # cast first (fewer values); the indices are valid by construction, and mode="wrap" skips
+    # the bounds check of the default mode (the take ran 0.56× as long on 5,000 quads)
+    return np.take(w.reshape(-1).astype(dtype, copy=False), index, mode="wrap")
 
 
 def nodal_gradient(gradients_t: np.ndarray, w_t: np.ndarray,
@@ -65,7 +67,7 @@ def element_major(F2: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
     only its in-plane block is written. One copy per component: a single transposed copy of
     the whole block measured 2.5× slower.
     """
-    F = plane_strain_identity(F2.shape[2], F2.shape[3]) if out is None else out
+    F = plane_strain_identity(F2.shape[2], F2.shape[3], F2.dtype) if out is None else out
     view = F.transpose(2, 3, 1, 0)                                 # (3, 3, n_qp, n_el)
     for i in range(2):
         for j in range(2):
@@ -73,10 +75,10 @@ def element_major(F2: np.ndarray, out: np.ndarray | None = None) -> np.ndarray:
     return F
 
 
-def plane_strain_identity(n_qp: int, n_el: int) -> np.ndarray:
+def plane_strain_identity(n_qp: int, n_el: int, dtype=np.float64) -> np.ndarray:
     """``F = I`` as ``(n_el, n_qp, 3, 3)``, the start of :func:`element_major`'s output, stored
     component-major like the materials' outputs (see :mod:`seatfem.materials.blocks`)."""
-    F = component_major_zeros((n_el, n_qp), (3, 3))
+    F = component_major_zeros((n_el, n_qp), (3, 3), dtype)
     F[..., 0, 0] = F[..., 1, 1] = F[..., 2, 2] = 1.0
     return F
 
@@ -85,7 +87,7 @@ def weighted_stress(P: np.ndarray, volumes_t: np.ndarray, out: np.ndarray | None
                     ) -> np.ndarray:
     """``dV P`` in-plane and component-major, ``(2, 2, n_qp, n_el)``, from ``P (n_el, n_qp, 3, 3)``
     and ``volumes_t (n_qp, n_el)`` (one product per component, as in :func:`element_major`)."""
-    out = np.empty((2, 2) + volumes_t.shape) if out is None else out
+    out = np.empty((2, 2) + volumes_t.shape, dtype=np.result_type(P, volumes_t)) if out is None else out
     view = P.transpose(2, 3, 1, 0)
     for i in range(2):
         for j in range(2):

@@ -36,18 +36,21 @@ class HourglassControl:
     coefficient : float
     shear_modulus, density, wave_speed : float
         ``G`` (Pa), ``ρ`` (kg/m³), ``c_d`` (m/s) of the material at small strain.
+    dtype : floating-point type of the force path (that of the body's displacements)
     """
 
     def __init__(self, gamma: np.ndarray, b: np.ndarray, volume: np.ndarray, form: str | None,
-                 coefficient: float, shear_modulus: float, density: float, wave_speed: float):
+                 coefficient: float, shear_modulus: float, density: float, wave_speed: float,
+                 dtype=np.float64):
         self.gamma, self.form = gamma, form
-        self._gamma_t = np.ascontiguousarray(gamma.T)                      # (4, n_el)
+        self._gamma_t = np.ascontiguousarray(gamma.T, dtype=dtype)         # (4, n_el)
         bb = np.einsum("eaj,eaj->e", b, b)
         c = 0.0 if form is None else coefficient
         if form == "stiffness":
             self.kappa = c * 2.0 * shear_modulus * volume * bb          # (n_el,) N/m
         else:
             self.kappa = c * density * wave_speed * volume * np.sqrt(bb)  # (n_el,) kg/s
+        self._kappa = self.kappa.astype(dtype)                           # for the force path
 
     @property
     def active(self) -> bool:
@@ -69,7 +72,7 @@ class HourglassControl:
         if not stiff and v_t is None:
             return f, 0.0, 0.0
         q = self.amplitudes(u_t if stiff else v_t)
-        Q = self.kappa * q                                                # (2, n_el)
+        Q = self._kappa * q                                                # (2, n_el)
         f += self._gamma_t[None] * Q[:, None]                            # f_ai += Q_i γ_a
         work = float(np.einsum("ie,ie->", Q, q))         # (einsum here does not call BLAS)
         energy, power = (0.5 * work, 0.0) if stiff else (0.0, work)

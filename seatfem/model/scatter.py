@@ -35,9 +35,11 @@ class Scatter:
         Global node ids of each cell.
     n_points : int
         Number of mesh points (all of them, not only this block's).
+    dtype : floating-point type of the element vectors :meth:`vector` sums (its sum runs in that
+        type; the nodal vectors come back as float64).
     """
 
-    def __init__(self, cells: np.ndarray, n_points: int):
+    def __init__(self, cells: np.ndarray, n_points: int, dtype=np.float64):
         n_el, n_en = cells.shape
         self.n_points = n_points
         dofs = (2 * cells[:, :, None] + np.arange(2)).reshape(n_el, 2 * n_en)   # (n_el, nd)
@@ -45,7 +47,8 @@ class Scatter:
             dofs.reshape(n_el, n_en, 2), (0, 1, 2), (2, 1, 0))).ravel()     # order (i, a, e)
         n_dof = 2 * n_points
         n_values = self.vector_index.size
-        self._vector_sum = sp.csr_matrix((np.ones(n_values), (self.vector_index, np.arange(n_values))),
+        self._vector_sum = sp.csr_matrix((np.ones(n_values, dtype=dtype),
+                                          (self.vector_index, np.arange(n_values))),
                                          shape=(n_dof, n_values))
         rows = np.repeat(dofs, 2 * n_en, axis=1).ravel()
         cols = np.tile(dofs, (1, 2 * n_en)).ravel()
@@ -58,7 +61,8 @@ class Scatter:
     def vector(self, element_vectors: np.ndarray) -> np.ndarray:
         """Sum component-major element vectors ``(2, n_en, n_el)`` into nodal vectors
         ``(n_points, 2)``."""
-        return (self._vector_sum @ element_vectors.ravel()).reshape(self.n_points, 2)
+        nodal = self._vector_sum @ element_vectors.ravel()
+        return nodal.astype(np.float64, copy=False).reshape(self.n_points, 2)
 
     def matrix(self, element_matrices: np.ndarray) -> sp.csr_matrix:
         """Sum ``(n_el, 2 n_en, 2 n_en)`` element matrices (rows/cols ordered ``2 a + i``)

@@ -188,18 +188,19 @@ def slow_load_implicit() -> Record:
     return _slow_load(HHT(alpha=-0.05, step_control=StepControl(initial=2.5e-3, fixed=True)))
 
 
-def foam_block(material, mass: float = 10.0):
+def foam_block(material, mass: float = 10.0, dtype=np.float64):
     """A 0.1 × 0.04 m foam layer (5 × 2 Quad4R) on a fixed base, with a rigid block of ``mass``
-    kg made of its top nodes, free to move vertically only; gravity −y."""
+    kg made of its top nodes, free to move vertically only; gravity −y. ``dtype`` is the foam
+    body's (see :class:`~seatfem.model.Body`)."""
     mesh = rectangle(0.1, 0.04, 5, 2, "quad4", part="foam")
     block = RigidBody("block", mesh.node_sets["top"], point_mass_kg=mass)
     bottom = mesh.node_sets["bottom"]
-    return Model(mesh, [Body(mesh, "foam", Quad4R(), material)], rigid_bodies=[block],
+    return Model(mesh, [Body(mesh, "foam", Quad4R(), material, dtype=dtype)], rigid_bodies=[block],
                  dirichlet=[Dirichlet(bottom, 0), Dirichlet(bottom, 1), RigidDirichlet(block, 0),
                             RigidDirichlet(block, 2)])
 
 
-def _static_settlement() -> float:
+def static_settlement() -> float:
     """Block displacement (m) of the static solution with the long-term SAF 6060 foam."""
     model = foam_block(saf6060_foam())
     return float(Static(model, steps=10, ramp_loads=True).solve(1.0).q[-2])
@@ -209,7 +210,7 @@ def _settle(integrator, duration: float) -> Record:
     model = foam_block(saf6060())
     end = integrator.advance(model, initial_state(model), duration)
     name = type(integrator).__name__
-    return Record(f"foam_settling_{name.lower()}", float(end.q[-2]), _static_settlement(), 5e-3,
+    return Record(f"foam_settling_{name.lower()}", float(end.q[-2]), static_settlement(), 5e-3,
                   unit="m", note=f"block 10 kg dropped on SAF 6060 + Prony (gravity), {name} over "
                                  f"{duration:g} s vs static long-term solution")
 
