@@ -57,7 +57,7 @@ from seatfem.integrators.central_difference import CentralDifference  # noqa: E4
 from seatfem.integrators.solution import initial_state  # noqa: E402
 from seatfem.materials import muscle, saf6060  # noqa: E402
 from seatfem.mesh import CellBlock, Mesh, rectangle  # noqa: E402
-from seatfem.model import Body, Dirichlet, Model, NodalLoad  # noqa: E402
+from seatfem.model import Body, Constant, Dirichlet, Model, NodalLoad  # noqa: E402
 from seatfem.model.element_kernels import component_major  # noqa: E402
 from seatfem.model.time_step import quad_time_steps  # noqa: E402
 from timing import median_seconds
@@ -83,9 +83,10 @@ def stacked_mesh(n_elements: int, width: float = 0.5, cushion: float = 0.08,
     return Mesh(points, blocks, node_sets, side_sets)
 
 
-def build(n_elements: int, dtype=np.float64):
+def build(n_elements: int, dtype=np.float64, base_motion=None):
     """The cushion-and-muscle model of ``n_elements`` whose bodies run their force path in
-    ``dtype`` (see :class:`seatfem.model.Body`)."""
+    ``dtype`` (see :class:`seatfem.model.Body`); ``base_motion`` (an amplitude, m) moves the
+    cushion's base vertically (default: held)."""
     mesh = stacked_mesh(n_elements)
     foam, tissue = saf6060(), muscle()
     bodies = [Body(mesh, "cushion", Quad4R(), foam, dtype=dtype),
@@ -97,7 +98,8 @@ def build(n_elements: int, dtype=np.float64):
                              warn_penetration=False)
     top = mesh.node_sets["muscle_top"]
     model = Model(mesh, bodies, contacts=[contact], dirichlet=[
-        Dirichlet(mesh.node_sets["cushion_bottom"], 0), Dirichlet(mesh.node_sets["cushion_bottom"], 1)],
+        Dirichlet(mesh.node_sets["cushion_bottom"], 0),
+        Dirichlet(mesh.node_sets["cushion_bottom"], 1, base_motion or Constant(0.0))],
         loads=[NodalLoad(top, 1, -2000.0 * 0.5 / top.size)])
     return model
 

@@ -124,3 +124,28 @@ def test_the_pick_note_says_when_the_pick_was_not_measured_or_misses():
 
 def test_missing_results_skip_their_charts(tmp_path):
     assert speed_accuracy_figures(tmp_path / "figures", results_dir=tmp_path) == []
+
+
+def test_the_explicit_cost_chart_draws_a_float32_record_beside_the_float64_one(tmp_path, monkeypatch):
+    """Two precisions: a line of each in µs per element-cycle and in ms per increment, each
+    labelled with its precision and the exponent fitted to its medians."""
+    import matplotlib.axes
+    import numpy as np
+
+    from seatfem.viz import speed_accuracy_plots as plots
+
+    record = {"repeat_runs": {"us_per_element_cycle": {"1000": [1.4, 1.6], "10000": [0.4, 0.42]}}}
+    record["float32"] = {"repeat_runs": {"us_per_element_cycle": {"1000": [1.3], "10000": [0.3]}}}
+    drawn = []
+    original = matplotlib.axes.Axes.loglog
+
+    def spy(self, *args, **kwargs):
+        drawn.append(kwargs.get("label", ""))
+        return original(self, *args, **kwargs)
+
+    monkeypatch.setattr(matplotlib.axes.Axes, "loglog", spy)
+    assert plots.explicit_cost_figure(record, tmp_path / "cost.png").exists()
+    assert drawn[0] == "µs per element-cycle, float64, median of 2 runs"
+    assert drawn[2] == "µs per element-cycle, float32, median of 1 runs"
+    exponent_32 = float(np.polyfit(np.log([1000, 10000]), np.log([1.3e-3, 3e-3]), 1)[0])
+    assert drawn[3] == f"ms per increment, float32 (∝ n^{exponent_32:.2f})"

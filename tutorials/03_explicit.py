@@ -4,7 +4,7 @@
 # a lumped (diagonal) mass and no equation solving; why it has a *stable step* $2/\omega_{max}$
 # and what happens just above it; how a finite element model estimates that step element by
 # element; what bulk viscosity does to a shock; how the energy balance tells a good run from a
-# bad one; and what mass scaling buys and costs.
+# bad one; what mass scaling buys and costs; and what single precision buys and costs.
 #
 # **What you should know already.** Tutorials 1–2; Newton's second law $M\ddot q = f_{ext} -
 # f_{int}(q)$; the undamped oscillator $\omega = \sqrt{k/m}$. Small systems only: a single
@@ -13,6 +13,7 @@
 # +
 import math
 import os
+import time
 import warnings
 
 import matplotlib.pyplot as plt
@@ -29,6 +30,7 @@ from seatfem.model.bulk_viscosity import BulkViscosity
 from seatfem.verification import integrator_theory as theory
 from seatfem.verification import integrators as vi
 from seatfem.verification import integrators_fe as vfe
+from seatfem.verification import precision
 
 QUICK = os.environ.get("SEATFEM_QUICK") == "1"
 CELLS = 100 if QUICK else 400          # elements along the 1 m strip of sections 3–5
@@ -264,9 +266,75 @@ print(f"front speed: unscaled {plain_speed:.2f} m/s, scaled {scaled_speed:.2f} m
 # elements far from the region of interest. For the seat study's vibration up to 50 Hz it must
 # stay small, and the added mass is reported so that one can judge.
 #
+# ## 6. Single precision: half the bytes
+#
+# An explicit increment is a long chain of whole-array operations (F, the material, the forces),
+# and on large models each one is limited by how fast its operands stream through memory. In
+# float32 they are half as many bytes, and numpy's vectorised float32 `exp` and `log` run about
+# four times as fast as its float64 ones. Explicit codes offer single precision for large models
+# for that reason; in seatfem it is a property of a body, `Body(..., dtype=np.float32)`. The
+# gather, F, material, bulk viscosity, hourglass and element forces then run in float32; the
+# nodal forces come back as float64, and u, v, a and the energy balance stay float64. Implicit
+# integrators need the tangent in float64, and a float32 body refuses to give one.
+#
+# The price is rounding: about $6\cdot10^{-8}$ relative per operation instead of
+# $10^{-16}$. Below, a muscle strip is pressed onto a SAF 6060 cushion (penalty contact with
+# friction) whose base moves ±1 mm at 20 Hz, in both precisions.
+
+# +
+double = precision.contact_force_history(np.float64)
+single = precision.contact_force_history(np.float32)
+second = slice(40, None)                        # 40 samples a cycle: the second cycle
+amplitude = {name: float(h[second].max() - h[second].min()) for name, h in
+             (("float64", double), ("float32", single))}
+amplitude_difference = abs(amplitude["float32"] / amplitude["float64"] - 1.0)
+instant_difference = float(np.abs(single - double).max() / np.abs(double).max())
+print(f"second-cycle amplitude of the contact force: {amplitude['float64']:.4f} N (float64), "
+      f"{amplitude['float32']:.4f} N (float32), relative difference {amplitude_difference:.1e}")
+print(f"largest difference at one instant: {instant_difference:.1e} of the peak force")
+
+fig, ax = plt.subplots(figsize=(7, 3))
+t = np.arange(double.size) / (40 * 20.0)
+ax.plot(t, double, label="float64")
+ax.plot(t, single, "--", label="float32")
+ax.set_xlabel("time (s)")
+ax.set_ylabel("total contact force (N)")
+ax.legend()
+plt.show()
+# -
+
+# The two curves lie on each other; the amplitude over a cycle (the kind of number the study
+# reports) agrees to about $10^{-5}$, while single instants differ by up to $10^{-3}$ of the peak:
+# single precision rounds every increment's forces afresh, and that noise feeds the undamped
+# chatter of the penalty springs, which averages out over a cycle. What it buys shows on a larger
+# body: one force call of each precision on the cushion of an 8,000-element strip (720 in quick
+# mode, too small to gain much: there the fixed cost of each numpy call dominates). These are
+# timings on your machine; `bench/precision_check.py` measures the ratio properly, with repeats.
+
+# +
+def force_call_seconds(dtype, repeats=5):
+    model = precision.strip_on_cushion(dtype, n_x=60 if QUICK else 200)
+    body, state = model.bodies[0], initial_state(model).system_state.bodies[0]
+    u = np.zeros((model.mesh.n_points, 2))
+    v = np.full_like(u, 1e-3)
+    body.internal_force(u, v, 1e-5, state)                   # warm up
+    times = []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        body.internal_force(u, v, 1e-5, state)
+        times.append(time.perf_counter() - start)
+    return float(np.median(times)), body.n_elements
+
+
+(t64, n_el), (t32, _) = force_call_seconds(np.float64), force_call_seconds(np.float32)
+print(f"cushion body of {n_el} elements: {1e3 * t64:.2f} ms in float64, {1e3 * t32:.2f} ms in "
+      f"float32 (ratio {t32 / t64:.2f})")
+# -
+
 # **The checked numbers.** The measured front speeds are $c_d$ without scaling and $c_d/2$
-# with $f = 4$ (2 %), the energy balance of the fixed-step runs closes to round-off, and the oscillator's
-# growth just above the limit is the closed-form root.
+# with $f = 4$ (2 %), the energy balance of the fixed-step runs closes to round-off, the oscillator's
+# growth just above the limit is the closed-form root, and single precision moves the contact
+# force's cycle amplitude by less than $10^{-4}$.
 
 print(f"unscaled {plain_speed / c_d:.4f} c_d, scaled {scaled_speed / (c_d / 2):.4f} c_d/2, "
       f"drift {fixed_drift:.1e}")
@@ -274,3 +342,4 @@ assert abs(plain_speed / c_d - 1.0) < 0.02
 assert abs(scaled_speed / (c_d / 2) - 1.0) < 0.02
 assert fixed_drift < 1e-12
 assert vi.central_difference_diverges_above_limit().passed
+assert amplitude_difference < 1e-4

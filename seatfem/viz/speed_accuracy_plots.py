@@ -110,17 +110,14 @@ def _by_size(throughput: dict, key: str) -> tuple[np.ndarray, np.ndarray]:
     return np.array([n for n, _ in pairs], float), np.array([v for _, v in pairs], float)
 
 
-def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Path:
-    """µs per element-cycle and ms per increment against the element count (log–log), with
-    the 0.3 µs goal and the fitted growth exponent. Where the record has ``repeat_runs``
-    (``{"us_per_element_cycle": {n: [one value per run]}}``), the lines are the medians of
-    those runs (the exponent fitted to them) and a bar spans each size's range."""
-    fig = new_figure(SIZE_PX)
-    ax = fig.add_subplot()
+def _cost_by_size(throughput: dict):
+    """``(n, µs per element-cycle, s per increment, exponent, ranges or None, runs)`` of a
+    throughput record: the medians of its ``repeat_runs`` (``{"us_per_element_cycle": {n: [one
+    value per run]}}``) where it has them, with their ranges and the exponent fitted to them."""
     n, us = _by_size(throughput, "us_per_element_cycle")
     _, per_inc = _by_size(throughput, "s_per_increment")
-    exponent, label = throughput.get("growth_exponent", float("nan")), "µs per element-cycle"
-    repeats, ranges = throughput.get("repeat_runs", {}).get("us_per_element_cycle", {}), None
+    exponent, ranges, runs = throughput.get("growth_exponent", float("nan")), None, 1
+    repeats = throughput.get("repeat_runs", {}).get("us_per_element_cycle", {})
     if repeats:
         sizes = sorted(repeats, key=int)
         n = np.array([int(k) for k in sizes], float)
@@ -128,19 +125,38 @@ def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Pat
         ranges = [min(repeats[k]) for k in sizes], [max(repeats[k]) for k in sizes]
         per_inc = 1e-6 * us * n
         exponent = float(np.polyfit(np.log(n), np.log(per_inc), 1)[0])
-        label = f"µs per element-cycle, median of {len(repeats[sizes[0]])} runs"
-    ax.loglog(n, us, "o-", color="tab:blue", label=label)
-    if ranges is not None:
-        ax.vlines(n, *ranges, color="tab:blue", alpha=0.3, lw=7, label="the range of those runs")
-    for x, y in zip(n, us):                                   # the values, readable off the plot
-        ax.annotate(f"{y:.2f}", (x, y), textcoords="offset points", xytext=(6, 6),
-                    color="tab:blue", fontsize=9)
+        runs = len(repeats[sizes[0]])
+    return n, us, per_inc, exponent, ranges, runs
+
+
+def explicit_cost_figure(throughput: dict, path: Path, caption: str = "") -> Path:
+    """µs per element-cycle and ms per increment against the element count (log–log), with
+    the 0.3 µs goal and the fitted growth exponent. Where the record has ``repeat_runs``, the
+    lines are the medians of those runs (the exponent fitted to them) and a bar spans each
+    size's range. A ``"float32"`` record inside (bodies with ``dtype=np.float32``) is drawn
+    beside the main, float64 one."""
+    fig = new_figure(SIZE_PX)
+    ax = fig.add_subplot()
+    twin = ax.twinx()
+    records = [("float64", throughput, "tab:blue", "tab:orange")]
+    if "float32" in throughput:
+        records.append(("float32", throughput["float32"], "tab:green", "tab:purple"))
+    for precision, record, color, inc_color in records:
+        n, us, per_inc, exponent, ranges, runs = _cost_by_size(record)
+        label = (f"µs per element-cycle, {precision}" if len(records) > 1 else
+                 "µs per element-cycle") + (f", median of {runs} runs" if ranges else "")
+        ax.loglog(n, us, "o-", color=color, label=label)
+        if ranges is not None:
+            ax.vlines(n, *ranges, color=color, alpha=0.3, lw=7,
+                      label="the range of those runs" if record is throughput else None)
+        for x, y in zip(n, us):                               # the values, readable off the plot
+            ax.annotate(f"{y:.2f}", (x, y), textcoords="offset points", xytext=(6, 6),
+                        color=color, fontsize=9)
+        twin.loglog(n, 1e3 * per_inc, "s--", color=inc_color, label=(
+            f"ms per increment{', ' + precision if len(records) > 1 else ''} (∝ n^{exponent:.2f})"))
     ax.axhline(0.3, color="tab:red", ls=":", label="goal 0.3 µs per element-cycle")
     ax.set_xlabel("elements (Quad4R, cushion + muscle, contact on)")
     ax.set_ylabel("µs per element-cycle")
-    twin = ax.twinx()
-    twin.loglog(n, 1e3 * per_inc, "s--", color="tab:orange",
-                label=f"ms per increment (∝ n^{exponent:.2f})")
     twin.set_ylabel("ms per increment")
     lines = ax.get_legend_handles_labels(), twin.get_legend_handles_labels()
     ax.legend(lines[0][0] + lines[1][0], lines[0][1] + lines[1][1], fontsize=9, loc="upper center")
@@ -284,6 +300,8 @@ def speed_accuracy_figures(out: Path, quick: bool = False,
             f"Data: `{info.get('command', THROUGHPUT_COMMAND)}` (bench/results/explicit_throughput.json, code "
             f"{info.get('code', '?')}, load average {_number(info.get('load_average_1min'))}); "
             "pure numpy, one core, median of the repeats"
-            + ("; lines: the median of runs of the same code back to back, bars: their range."
-               if "repeat_runs" in info else ".")))
+            + ("; lines: the median of runs of the same code back to back, bars: their range"
+               if "repeat_runs" in info else "")
+            + ("; float32: the same model with single-precision bodies (Body(dtype=np.float32)), "
+               "its runs alternating with the float64 ones." if "float32" in info else ".")))
     return written
