@@ -40,3 +40,38 @@ def test_mass_scaling_on_a_mesh_adds_rho_area_times_factor():
     expected = float(np.sum(1000.0 * mesh.areas() * ((target / steps) ** 2 - 1.0)))
     assert seen[0].added_mass == pytest.approx(expected, rel=1e-9)
     assert seen[0].time_step == pytest.approx(0.9 * target, rel=1e-9)
+
+
+def _strip_model():
+    from seatfem.elements import Quad4R
+    from seatfem.materials import LinearElastic
+    from seatfem.mesh import rectangle
+    from seatfem.model import Body, Dirichlet, Model
+
+    mesh = rectangle(0.2, 0.02, 20, 2, "quad4", part="strip")
+    return Model(mesh, [Body(mesh, "strip", Quad4R(), LinearElastic(1e6, 0.3, 1000.0))],
+                 gravity=(0.0, -9.81), dirichlet=[Dirichlet(mesh.node_sets["left"], 0),
+                                                  Dirichlet(mesh.node_sets["left"], 1)])
+
+
+def test_a_mass_scaling_target_below_the_stable_step_is_refused_or_runs_unscaled():
+    """By default a target that adds no mass is an input error naming target_time_step; with
+    refuse_useless=False the run goes on unscaled, to the same numbers as no scaling."""
+    import numpy as np
+
+    from seatfem.errors import InputError
+    from seatfem.integrators.central_difference import CentralDifference
+    from seatfem.integrators.mass_scaling import MassScaling
+    from seatfem.integrators.solution import initial_state
+
+    model = _strip_model()
+    start = initial_state(model)
+    low = 0.5 * float(model.element_time_steps(start.q, start.system_state).min())
+    with pytest.raises(InputError, match="target_time_step = .* must be > the stable step"):
+        CentralDifference(mass_scaling=MassScaling(low)).advance(model, start, 1e-3)
+    lenient = CentralDifference(mass_scaling=MassScaling(low, refuse_useless=False))
+    scaled = lenient.advance(model, start, 1e-3)
+    plain = CentralDifference().advance(model, start, 1e-3)
+    assert scaled.added_mass == 0.0
+    assert scaled.increment == plain.increment
+    np.testing.assert_allclose(scaled.q, plain.q, rtol=1e-12, atol=1e-15)

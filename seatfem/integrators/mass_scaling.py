@@ -48,10 +48,16 @@ class MassScaling:
     variable : bool
         ``False`` (fixed): factors are computed once at the start of the step. ``True``:
         recomputed at every re-estimate of the stable step.
+    refuse_useless : bool
+        ``True`` (default): a target at or below the smallest element step at the start adds no
+        mass and is refused as an input error. ``False``: it runs unscaled (every factor 1) — for
+        a target fixed once for a long run that later steps may no longer need (the study's
+        vibration chunks, whose target comes from the drive's start).
     """
 
     target_time_step: float
     variable: bool = False
+    refuse_useless: bool = True
 
     def __post_init__(self):
         check_range("target_time_step", self.target_time_step, 0.0, low_open=True)
@@ -67,13 +73,13 @@ class MassScaling:
     def check_target(self, system: Any, q: np.ndarray, state: Any) -> np.ndarray:
         """Check that the system supports scaling and the target is worth it; return the element
         steps ``(n_el,)``. A target at or below the smallest element step adds nothing and is
-        refused."""
+        refused (unless ``refuse_useless`` is False)."""
         if not isinstance(system, MassScalableSystem):
             raise InputError(f"mass_scaling = {self!r} is not allowed: the system has no "
                              "element_time_steps/scaled_mass methods")
         steps = np.asarray(system.element_time_steps(q, state), dtype=float)
         smallest = float(steps.min())
-        if self.target_time_step <= smallest:
+        if self.refuse_useless and self.target_time_step <= smallest:
             raise InputError(f"target_time_step = {self.target_time_step:.6g} s is not allowed: "
                              f"must be > the stable step {smallest:.6g} s (no mass to add)")
         return steps

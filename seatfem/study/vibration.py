@@ -33,9 +33,11 @@ def vibration_integrator(inputs: dict, mass_scaling_step: float | None = None):
     ``mass_scaling_step`` (s, explicit only): the target of a fixed
     :class:`~seatfem.integrators.mass_scaling.MassScaling` — every element whose stable step is
     below it gets its density scaled by ``(Δt_target/Δt_e)²``, recomputed at the start of each
-    chunk; None: no scaling."""
+    chunk (a chunk whose elements all reach the target unscaled runs unscaled); None: no
+    scaling."""
     if inputs["integrator"] == "explicit":
-        scaling = None if mass_scaling_step is None else MassScaling(mass_scaling_step)
+        scaling = (None if mass_scaling_step is None else
+                   MassScaling(mass_scaling_step, refuse_useless=False))
         return CentralDifference(mass_scaling=scaling)
     increment = 1.0 / (inputs["frequency_hz"] * inputs["increments_per_cycle"])
     return HHT(step_control=StepControl(initial=increment, maximum=increment))
