@@ -19,9 +19,10 @@ The lumped mass is HRZ (diagonal of the consistent mass, scaled per element to i
 hourglass, element forces — in single precision, as explicit codes offer for large models: half
 the memory traffic of each array operation, and numpy's vectorised single-precision exp and
 log. Nodal forces come back as float64, and the integrator's u, v, a and energies stay float64.
-Stresses agree with double precision to a few parts in 10⁶ of their largest value; the
-tangent (implicit integrators) needs float64. Measured in ``bench/explicit_throughput.py
---dtype`` and ``bench/precision_check.py``.
+On the explicit throughput model an increment took 0.6–0.8× as long at 10k elements and
+0.5–0.65× at 50k (``bench/precision_check.py``); the presets' stresses agree with float64 to
+6e-7 of their largest value, a vibration cycle's contact-force amplitude to 1e-5–2e-4
+(:mod:`seatfem.verification.precision`). The tangent (implicit integrators) needs float64.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ import numpy as np
 
 from seatfem.elements import Element, Quad4R
 from seatfem.errors import InputError, check_range
+from seatfem.materials.blocks import state_as
 from seatfem.model.body_state import BodyState
 from seatfem.model.bulk_viscosity import BulkViscosity
 from seatfem.model.bulk_viscosity_kernels import (add_pressure_stress, damping_matrices,
@@ -40,7 +42,6 @@ from seatfem.model.element_kernels import (component_major, corner_areas, elemen
                                            plane_strain_identity, weighted_stress)
 from seatfem.model.kinematics import (check_orientation, gradient_operator, inv2,
                                       reference_geometry)
-from seatfem.materials.blocks import state_as
 from seatfem.model.scatter import Scatter
 from seatfem.model.time_step import (eigenvalue_time_steps, quad_time_steps,
                                      triangle_time_steps, viscous_reduction)
