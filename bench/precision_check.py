@@ -45,6 +45,7 @@ from seatfem.integrators.central_difference import CentralDifference  # noqa: E4
 from seatfem.integrators.solution import initial_state  # noqa: E402
 from seatfem.model import Harmonic  # noqa: E402
 from seatfem.model.model import ModelState  # noqa: E402
+from seatfem.verification.precision import sampled_contact_force  # noqa: E402
 
 
 def as_precision(state, dtype):
@@ -78,16 +79,9 @@ def cycle_force(n_elements: int, dtype, start, frequency: float, samples: int = 
     """Total contact normal force (N) over the second of two cycles of base motion ±1 mm at
     ``frequency`` Hz, from ``start`` (a settled state of a model of this size), ``(samples + 1,)``."""
     model = build(n_elements, dtype, Harmonic(1e-3, frequency, start_time=start.time))
-    forces = []
-
-    def sample(state):
-        x = model.current_positions(state.q)
-        forces.append(model.contacts[0].report(x, state.system_state.contacts[0]).total_normal_force)
-
-    CentralDifference(reestimate_every=100).advance(
-        model, start, start.time + 2.0 / frequency, on_output=sample,
-        output_interval=1.0 / (frequency * samples))
-    return np.array(forces[samples:])
+    forces = sampled_contact_force(model, CentralDifference(reestimate_every=100), start,
+                                   2.0 / frequency, 1.0 / (frequency * samples))
+    return forces[samples:]
 
 
 def compare(n_elements: int, increments: int, rounds: int, steps: int, frequency: float) -> dict:

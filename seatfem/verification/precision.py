@@ -130,20 +130,29 @@ def strip_on_cushion(dtype, n_x: int = 20, frequency: float = 20.0) -> Model:
                  loads=[NodalLoad(top, 1, -2000.0 * 0.2 / top.size)])
 
 
-def contact_force_history(dtype, cycles: float = 2.0, frequency: float = 20.0,
-                          samples_per_cycle: int = 40) -> np.ndarray:
-    """Total contact normal force (N) of :func:`strip_on_cushion` at ``samples_per_cycle``
-    instants a cycle, ``(samples,)``, central difference from rest."""
-    model = strip_on_cushion(dtype, frequency=frequency)
+def sampled_contact_force(model, integrator, start, duration: float,
+                          interval: float) -> np.ndarray:
+    """Total normal force (N) of the model's first contact at the outputs of
+    ``integrator.advance(model, start, start.time + duration)`` every ``interval`` s (its first
+    and last state included), ``(samples,)``."""
     forces = []
 
     def sample(state):
         x = model.current_positions(state.q)
         forces.append(model.contacts[0].report(x, state.system_state.contacts[0]).total_normal_force)
 
-    CentralDifference().advance(model, initial_state(model), cycles / frequency, on_output=sample,
-                                output_interval=1.0 / (frequency * samples_per_cycle))
+    integrator.advance(model, start, start.time + duration, on_output=sample,
+                       output_interval=interval)
     return np.array(forces)
+
+
+def contact_force_history(dtype, cycles: float = 2.0, frequency: float = 20.0,
+                          samples_per_cycle: int = 40) -> np.ndarray:
+    """Total contact normal force (N) of :func:`strip_on_cushion` at ``samples_per_cycle``
+    instants a cycle, ``(samples,)``, central difference from rest."""
+    model = strip_on_cushion(dtype, frequency=frequency)
+    return sampled_contact_force(model, CentralDifference(), initial_state(model),
+                                 cycles / frequency, 1.0 / (frequency * samples_per_cycle))
 
 
 def vibration_contact_force() -> Record:
