@@ -6,7 +6,8 @@ measured as a ratio of runs taken alternately: each checkout runs in its own pro
 increments of :mod:`explicit_throughput`'s model five times after its settle (process CPU time,
 median). The report gives the median ms per increment of each checkout per size and B/A.
 
-Run: ``python bench/explicit_ab.py A_DIR B_DIR [--elements 10000,50000] [--rounds 3]``, where
+Run: ``python bench/explicit_ab.py A_DIR B_DIR [--elements 10000,50000] [--rounds 3]
+[--dtype float32]``, where
 each directory is a checkout (``git worktree add /tmp/a COMMIT``). The last line is JSON.
 """
 
@@ -31,7 +32,7 @@ import explicit_throughput as et
 from seatfem.integrators.central_difference import CentralDifference
 from seatfem.integrators.solution import initial_state
 for n in map(int, sys.argv[2].split(",")):
-    model = et.build(n)
+    model = et.build(n) if len(sys.argv) < 5 else et.build(n, np.dtype(sys.argv[4]))
     start = initial_state(model)
     dt = 0.9 * model.stable_time_step(start.q, start.system_state)
     cd = CentralDifference(reestimate_every=100)
@@ -45,10 +46,12 @@ for n in map(int, sys.argv[2].split(",")):
 """
 
 
-def run(checkout: str, elements: str, increments: int) -> dict[int, float]:
-    """ms per increment by element count, from one process on ``checkout``."""
+def run(checkout: str, elements: str, increments: int, dtype: str = "float64") -> dict[int, float]:
+    """ms per increment by element count, from one process on ``checkout`` (bodies of
+    ``dtype``; float64 is passed to no checkout, so older ones without the option run too)."""
+    extra = [] if dtype == "float64" else [dtype]
     out = subprocess.run([sys.executable, "-c", RUN_ONE, str(Path(checkout).resolve()), elements,
-                          str(increments)], capture_output=True, text=True, check=True).stdout
+                          str(increments)] + extra, capture_output=True, text=True, check=True).stdout
     return {int(n): 1e3 * float(t) for n, t in (line.split() for line in out.splitlines())}
 
 
@@ -59,18 +62,21 @@ def main() -> None:
     parser.add_argument("--elements", default="10000,50000")
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--increments", type=int, default=100)
+    parser.add_argument("--dtype", choices=("float64", "float32"), default="float64",
+                        help="the bodies' floating-point type in both checkouts")
     args = parser.parse_args()
     samples = {"a": [], "b": []}
     for _ in range(args.rounds):
         for key in ("a", "b"):
-            samples[key].append(run(getattr(args, key), args.elements, args.increments))
+            samples[key].append(run(getattr(args, key), args.elements, args.increments,
+                                    args.dtype))
     sizes = sorted(samples["a"][0])
     median = {key: {n: statistics.median(s[n] for s in runs) for n in sizes}
               for key, runs in samples.items()}
     for n in sizes:
         print(f"{n:6d} elements: A {median['a'][n]:.3f} ms, B {median['b'][n]:.3f} ms per "
               f"increment, B/A {median['b'][n] / median['a'][n]:.3f}")
-    print(json.dumps({"a": args.a, "b": args.b, "ms_per_increment_a": median["a"],
+    print(json.dumps({"a": args.a, "b": args.b, "dtype": args.dtype, "ms_per_increment_a": median["a"],
                       "ms_per_increment_b": median["b"],
                       "ratio_b_over_a": {n: median["b"][n] / median["a"][n] for n in sizes}}))
 
