@@ -21,7 +21,7 @@ the memory traffic of each array operation, and numpy's vectorised single-precis
 log. Nodal forces come back as float64, and the integrator's u, v, a and energies stay float64.
 On the explicit throughput model an increment took 0.6–0.8× as long at 10k elements and
 0.5–0.65× at 50k (``bench/precision_check.py``); the presets' stresses agree with float64 to
-6e-7 of their largest value, a vibration cycle's contact-force amplitude to 1e-5–2e-4
+5e-6 at every point, a vibration cycle's contact-force amplitude to 1e-5–2e-4
 (:mod:`seatfem.verification.precision`). The tangent (implicit integrators) needs float64.
 """
 

@@ -4,10 +4,11 @@ Double precision is the reference here; what is checked is how far single precis
 numbers a run produces, with tolerances from the rounding it adds:
 
 * **stress** of each cushion and tissue preset (Prony series included, after two increments) at
-  200 random plane-strain F (in-plane stretches about 0.6–1.4) agrees with float64 to 1e-5 of
-  its largest component. Estimate: float32 rounds F and each operation to ε₃₂ ≈ 6e-8
-  relative; the foam's λ^19.8 multiplies the error of a log strain by 19.8, so about 1e-6 is
-  expected, and 1e-5 leaves room for the few tens of operations in the chain;
+  200 random plane-strain F (principal stretches 0.33–1.65, J 0.33–2.0) agrees with float64 at
+  every point to 1e-5 of that point's largest component. Estimate: float32 rounds F and each
+  operation to ε₃₂ ≈ 6e-8 relative; the foam's λ^19.8 multiplies the error of a log strain by
+  19.8, the muscle's K/μ ≈ 10 the error of J − 1, and some ten dependent operations follow, so
+  a few 1e-6 are expected (measured 3.2e-6 foam, 4.9e-6 muscle, 3.3e-6 Hencky);
 * **settling**: the 10 kg block dropped on SAF 6060 + Prony, run with central difference in
   float32, ends at the static long-term solution within the 0.5 % that float64 meets
   (:func:`seatfem.verification.integrators_fe.foam_settling_explicit`);
@@ -55,8 +56,9 @@ def random_plane_strain(n: int, seed: int = 0, spread: float = 0.2) -> np.ndarra
     return F
 
 
-def _stress_difference(material, n: int = 200, dt: float = 1e-4) -> float:
-    """Largest |P₃₂ − P₆₄| over the largest |P₆₄| after two increments from rest."""
+def _stress_difference(material, n: int = 200, dt: float = 1e-4) -> tuple[float, float]:
+    """At the point where it is largest, ``(max_ij |P₃₂ − P₆₄|, max_ij |P₆₄|)`` in Pa of the
+    relative difference point by point, after two increments from rest."""
     F = random_plane_strain(n)
     results = []
     for dtype in (np.float64, SINGLE):
@@ -64,14 +66,19 @@ def _stress_difference(material, n: int = 200, dt: float = 1e-4) -> float:
         for _ in range(2):
             P, state = material.first_piola_kirchhoff(F_x, state, dt)
         results.append(P.astype(np.float64))
-    return float(np.abs(results[1] - results[0]).max() / np.abs(results[0]).max())
+    difference = np.abs(results[1] - results[0]).reshape(n, -1).max(axis=1)
+    size = np.abs(results[0]).reshape(n, -1).max(axis=1)
+    worst = int(np.argmax(difference / size))
+    return float(difference[worst]), float(size[worst])
 
 
 def _stress_record(name: str, material) -> Record:
-    return Record(f"single_precision_stress_{name}", 0.0, 0.0, 1e-5,
-                  error=_stress_difference(material),
-                  note=f"{name}: max |P(float32) − P(float64)| / max |P(float64)| at 200 random "
-                       "plane-strain F, two Prony increments")
+    difference, largest = _stress_difference(material)
+    return Record(f"single_precision_stress_{name}", difference, largest, 1e-5,
+                  error=difference / largest, unit="Pa",
+                  note=f"{name}: at the worst of 200 random plane-strain F (two Prony "
+                       "increments), computed = max |P(float32) − P(float64)|, reference = max "
+                       "|P(float64)|, error their ratio")
 
 
 def stress_saf6060() -> Record:
