@@ -223,6 +223,14 @@ assert same        # the layout changes where the numbers live, never what they 
 # --tangent-block 0`). Again the numbers are bit-identical either way (`seatfem.materials.blocks`;
 # "block_change_ab" in the same JSON).
 #
+# A third choice trades a little accuracy, and is therefore an option, not a default: the number
+# type. `Body(..., dtype=np.float32)` runs the force path in single precision (tutorial 3,
+# section 6). On the throughput model an increment then took 0.6-0.8× as long at 10k elements
+# and 0.5-0.65× at 50k (`bench/precision_check.py`), while a vibration cycle's contact-force
+# amplitude moved by 1e-5 to 2e-4 (`seatfem.verification.precision`); `figures/explicit_cost.png`
+# draws both precisions. Small models gain little (×0.9 at 1k elements): there the fixed cost
+# of each numpy call, not the bytes, sets the time, which is why the study keeps float64.
+#
 # ## 2. What limits the stable step in the seat
 #
 # Every element has its own limit $\Delta t_e = L_e/c_d$ with the current dilatational wave
