@@ -51,57 +51,22 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from seatfem.contact import PenaltyContact  # noqa: E402
-from seatfem.elements import Quad4R  # noqa: E402
 from seatfem.integrators.central_difference import CentralDifference  # noqa: E402
 from seatfem.integrators.solution import initial_state  # noqa: E402
-from seatfem.materials import muscle, saf6060  # noqa: E402
-from seatfem.mesh import CellBlock, Mesh, rectangle  # noqa: E402
-from seatfem.model import Body, Constant, Dirichlet, Model, NodalLoad  # noqa: E402
 from seatfem.model.element_kernels import component_major  # noqa: E402
 from seatfem.model.time_step import quad_time_steps  # noqa: E402
+from seatfem.verification.precision import muscle_on_cushion  # noqa: E402
 from timing import median_seconds
 
 
 
-def stacked_mesh(n_elements: int, width: float = 0.5, cushion: float = 0.08,
-                 tissue: float = 0.08) -> Mesh:
-    """Cushion below, muscle above, touching at y = cushion, each with n_elements/2 quads."""
-    ny = max(1, round(math.sqrt(n_elements / 2 * cushion / width)))
-    nx = max(1, round(n_elements / 2 / ny))
-    low = rectangle(width, cushion, nx, ny, part="cushion")
-    high = rectangle(width, tissue, nx, ny, origin=(0.0, cushion), part="muscle")
-    offset = low.n_points
-    # the muscle starts 1 % of a cushion cell into the cushion, so contact is on from the start
-    overlap = 0.01 * cushion / ny
-    points = np.vstack([low.points, high.points - (0.0, overlap)])
-    blocks = [CellBlock("quad4", low.blocks[0].cells, "cushion"),
-              CellBlock("quad4", high.blocks[0].cells + offset, "muscle")]
-    node_sets = {"cushion_bottom": low.node_sets["bottom"], "cushion_top": low.node_sets["top"],
-                 "muscle_top": high.node_sets["top"] + offset}
-    side_sets = {"muscle_bottom": high.side_sets["bottom"] + offset}
-    return Mesh(points, blocks, node_sets, side_sets)
-
-
 def build(n_elements: int, dtype=np.float64, base_motion=None):
-    """The cushion-and-muscle model of ``n_elements`` whose bodies run their force path in
-    ``dtype`` (see :class:`seatfem.model.Body`); ``base_motion`` (an amplitude, m) moves the
-    cushion's base vertically (default: held)."""
-    mesh = stacked_mesh(n_elements)
-    foam, tissue = saf6060(), muscle()
-    bodies = [Body(mesh, "cushion", Quad4R(), foam, dtype=dtype),
-              Body(mesh, "muscle", Quad4R(), tissue, dtype=dtype)]
-    cell = float(np.sqrt(mesh.areas().min()))
-    modulus = foam.bulk_modulus + 4.0 / 3.0 * foam.shear_modulus       # instantaneous
-    contact = PenaltyContact(mesh.node_sets["cushion_top"], mesh.side_sets["muscle_bottom"],
-                             mesh.points, 1.0, penalty=10.0 * modulus / cell, friction=0.5,
-                             warn_penetration=False)
-    top = mesh.node_sets["muscle_top"]
-    model = Model(mesh, bodies, contacts=[contact], dirichlet=[
-        Dirichlet(mesh.node_sets["cushion_bottom"], 0),
-        Dirichlet(mesh.node_sets["cushion_bottom"], 1, base_motion or Constant(0.0))],
-        loads=[NodalLoad(top, 1, -2000.0 * 0.5 / top.size)])
-    return model
+    """:func:`seatfem.verification.precision.muscle_on_cushion` of ``n_elements``: 0.5 m wide,
+    cushion and muscle 0.08 m each with n_elements/2 quads, 1000 N on the muscle's top; bodies of
+    ``dtype``, ``base_motion`` (an amplitude, m) moving the cushion's base (default: held)."""
+    ny = max(1, round(math.sqrt(n_elements / 2 * 0.08 / 0.5)))
+    nx = max(1, round(n_elements / 2 / ny))
+    return muscle_on_cushion(0.5, (0.08, 0.08), (nx, ny, ny), dtype, base_motion)
 
 
 class TimedSystem:

@@ -47,10 +47,10 @@ class HourglassControl:
         bb = np.einsum("eaj,eaj->e", b, b)
         c = 0.0 if form is None else coefficient
         if form == "stiffness":
-            self.kappa = c * 2.0 * shear_modulus * volume * bb          # (n_el,) N/m
+            kappa = c * 2.0 * shear_modulus * volume * bb              # (n_el,) N/m
         else:
-            self.kappa = c * density * wave_speed * volume * np.sqrt(bb)  # (n_el,) kg/s
-        self._kappa = self.kappa.astype(dtype)                           # for the force path
+            kappa = c * density * wave_speed * volume * np.sqrt(bb)      # (n_el,) kg/s
+        self.kappa = kappa.astype(dtype, copy=False)
 
     @property
     def active(self) -> bool:
@@ -72,7 +72,7 @@ class HourglassControl:
         if not stiff and v_t is None:
             return f, 0.0, 0.0
         q = self.amplitudes(u_t if stiff else v_t)
-        Q = self._kappa * q                                                # (2, n_el)
+        Q = self.kappa * q                                                 # (2, n_el)
         f += self._gamma_t[None] * Q[:, None]                            # f_ai += Q_i γ_a
         work = float(np.einsum("ie,ie->", Q, q))         # (einsum here does not call BLAS)
         energy, power = (0.5 * work, 0.0) if stiff else (0.0, work)

@@ -25,6 +25,8 @@ numbers a run produces, with tolerances from the rounding it adds:
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from seatfem.contact import PenaltyContact
@@ -34,7 +36,7 @@ from seatfem.integrators.solution import initial_state
 from seatfem.materials import elastic15000, elastic20000, muscle, saf6060
 from seatfem.materials.blocks import component_major_zeros, state_as
 from seatfem.mesh import CellBlock, Mesh, rectangle
-from seatfem.model import Body, Dirichlet, Harmonic, Model, NodalLoad
+from seatfem.model import Body, Constant, Dirichlet, Harmonic, Model, NodalLoad
 from seatfem.verification import integrators_fe
 from seatfem.verification.record import Record
 
@@ -111,30 +113,52 @@ def foam_settling_explicit_single() -> Record:
                        "over 1 s vs static long-term solution (float64)")
 
 
-def strip_on_cushion(dtype, n_x: int = 20, frequency: float = 20.0) -> Model:
-    """A 0.2 × 0.03 m muscle strip on a 0.2 × 0.04 m SAF 6060 cushion (``n_x`` Quad4R across
-    each), 2 kPa on the strip's top, penalty contact with friction 0.5, the cushion's base moved
-    ±1 mm vertically at ``frequency`` Hz; both bodies of floating-point type ``dtype``."""
-    low = rectangle(0.2, 0.04, n_x, max(1, n_x // 5), part="cushion")
-    high = rectangle(0.2, 0.03, n_x, max(1, 3 * n_x // 20), origin=(0.0, 0.04), part="muscle")
-    offset, cell = low.n_points, 0.2 / n_x
-    points = np.vstack([low.points, high.points - (0.0, 0.01 * cell)])   # in contact at t = 0
+def muscle_on_cushion(width: float, heights: tuple[float, float], cells: tuple[int, int, int],
+                      dtype=np.float64, base_motion=None, pressure: float = 2000.0) -> Model:
+    """A muscle layer (polynomial + Prony) resting on a SAF 6060 + Prony cushion, Quad4R.
+
+    Parameters
+    ----------
+    width : float, m; both layers span it
+    heights : (cushion, muscle) in m
+    cells : ``(n_x, n_y cushion, n_y muscle)``
+    dtype : floating-point type of both bodies' force path
+    base_motion : amplitude (m) of the cushion base's vertical motion; None: held
+    pressure : Pa on the muscle's top
+
+    The muscle starts 1 % of a cushion cell height into the cushion, so the penalty contact
+    (friction 0.5, penalty 10 × the foam's instantaneous P-wave modulus / the smallest cell's
+    size) is on from the start. Node sets ``cushion_bottom``, ``cushion_top``, ``muscle_top``.
+    """
+    (cushion, tissue), (n_x, n_low, n_high) = heights, cells
+    low = rectangle(width, cushion, n_x, n_low, part="cushion")
+    high = rectangle(width, tissue, n_x, n_high, origin=(0.0, cushion), part="muscle")
+    offset = low.n_points
+    points = np.vstack([low.points, high.points - (0.0, 0.01 * cushion / n_low)])
     mesh = Mesh(points, [CellBlock("quad4", low.blocks[0].cells, "cushion"),
                          CellBlock("quad4", high.blocks[0].cells + offset, "muscle")],
-                {"base": low.node_sets["bottom"], "cushion_top": low.node_sets["top"],
-                 "load": high.node_sets["top"] + offset},
+                {"cushion_bottom": low.node_sets["bottom"], "cushion_top": low.node_sets["top"],
+                 "muscle_top": high.node_sets["top"] + offset},
                 {"muscle_bottom": high.side_sets["bottom"] + offset})
     foam = saf6060()
-    modulus = foam.bulk_modulus + 4.0 / 3.0 * foam.shear_modulus
+    modulus = foam.bulk_modulus + 4.0 / 3.0 * foam.shear_modulus       # instantaneous
     contact = PenaltyContact(mesh.node_sets["cushion_top"], mesh.side_sets["muscle_bottom"],
-                             mesh.points, 1.0, penalty=10.0 * modulus / cell, friction=0.5,
-                             warn_penetration=False)
-    top, base = mesh.node_sets["load"], mesh.node_sets["base"]
+                             mesh.points, 1.0, penalty=10.0 * modulus / math.sqrt(mesh.areas().min()),
+                             friction=0.5, warn_penetration=False)
+    top, base = mesh.node_sets["muscle_top"], mesh.node_sets["cushion_bottom"]
     return Model(mesh, [Body(mesh, "cushion", Quad4R(), foam, dtype=dtype),
                         Body(mesh, "muscle", Quad4R(), muscle(), dtype=dtype)],
                  contacts=[contact],
-                 dirichlet=[Dirichlet(base, 0), Dirichlet(base, 1, Harmonic(1e-3, frequency))],
-                 loads=[NodalLoad(top, 1, -2000.0 * 0.2 / top.size)])
+                 dirichlet=[Dirichlet(base, 0), Dirichlet(base, 1, base_motion or Constant(0.0))],
+                 loads=[NodalLoad(top, 1, -pressure * width / top.size)])
+
+
+def strip_on_cushion(dtype, n_x: int = 20, frequency: float = 20.0) -> Model:
+    """A 0.2 × 0.03 m muscle strip on a 0.2 × 0.04 m cushion (:func:`muscle_on_cushion`, ``n_x``
+    Quad4R across each), 2 kPa on the strip's top, the cushion's base moved ±1 mm vertically at
+    ``frequency`` Hz; both bodies of floating-point type ``dtype``."""
+    return muscle_on_cushion(0.2, (0.04, 0.03), (n_x, max(1, n_x // 5), max(1, 3 * n_x // 20)),
+                             dtype, Harmonic(1e-3, frequency))
 
 
 def sampled_contact_force(model, integrator, start, duration: float,
