@@ -79,6 +79,11 @@ def expm1_over(d: np.ndarray, p: float) -> np.ndarray:
     return np.where(zero, p, out) if zero.any() else out
 
 
+def _contiguous(x: np.ndarray) -> np.ndarray:
+    """``x`` itself when its memory is contiguous, else a contiguous copy."""
+    return x if x.flags.c_contiguous else x.copy()
+
+
 def _norm(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """``√(x² + y²)`` in three whole-array operations (``np.hypot`` is several times slower)."""
     out = np.multiply(x, x, out=np.empty(np.shape(x), dtype=np.result_type(x)))
@@ -105,10 +110,12 @@ class PlaneStrainKinematics:
     plane = True
 
     def __init__(self, F: np.ndarray):
-        # contiguous copies: every later operation on them (here, in the pull-back and in the
-        # stress) then runs over contiguous memory, which more than pays for the four copies
+        # contiguous components: every later operation on them (here, in the pull-back and in
+        # the stress) then runs over contiguous memory. F stored component-major (as the bodies
+        # and the materials' outputs store it, see .blocks) has them already, and they are only
+        # read; other layouts are copied, which more than pays for itself
         flat = F.reshape(F.shape[:-2] + (9,))
-        a, b, c, d = (flat[..., k].copy() for k in (0, 1, 3, 4))
+        a, b, c, d = (_contiguous(flat[..., k]) for k in (0, 1, 3, 4))
         self.a, self.b, self.c, self.d = a, b, c, d
         # every line is a few whole-array operations: the stress call's hot path
         E, H, K, G = (np.empty(F.shape[:-2], dtype=F.dtype) for _ in range(4))   # arrays even for one F

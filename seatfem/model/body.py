@@ -141,10 +141,13 @@ class Body:
         F2[0, 0] += 1.0
         F2[1, 1] += 1.0
         J = F2[0, 0] * F2[1, 1] - F2[0, 1] * F2[1, 0]
-        check_orientation(J.T, self.first_element, self.part)
-        if self.element.cell_type == "quad4":                        # corners too (Quad4R)
+        if self.element.cell_type != "quad4":
+            check_orientation(J.T, self.first_element, self.part)
+        else:       # a quad's det J is linear in ξ and η: positive corners make it positive inside
             corner = corner_areas(self._reference_t + u_t)
-            check_orientation(corner.T, self.first_element, self.part, "corner area")
+            if not (corner > 0.0).all():                             # name what failed
+                check_orientation(J.T, self.first_element, self.part)
+                check_orientation(corner.T, self.first_element, self.part, "corner area")
         return u_t, element_major(F2, out=self._F_buffer), F2, J
 
     def _lengths(self, x_t: np.ndarray) -> np.ndarray:
@@ -186,8 +189,11 @@ class Body:
         if with_damping:
             slope = bv.pressure_slope(rate, self.density, wave, length) * (J * self._volumes_t)
             C = damping_matrices(self.gradients, F2, J, slope.T)
-        mean_rate = np.add.reduce(rate, axis=0)                          # mean over the points
-        mean_rate /= rate.shape[0]
+        if rate.shape[0] == 1:                                            # one point: itself
+            mean_rate = rate[0]
+        else:                                                             # mean over the points
+            mean_rate = np.add.reduce(rate, axis=0)
+            mean_rate /= rate.shape[0]
         return mean_rate, power, C, (wave, length, age)
 
     def _forces(self, u_t, v_t, F, F2, J, P, mat_state, state, with_damping=False):
