@@ -38,8 +38,9 @@ from seatfem.model.bulk_viscosity_kernels import (add_pressure_stress, damping_m
                                                   volumetric_rate)
 from seatfem.model.hourglass import HourglassControl
 from seatfem.model.element_kernels import (component_major, corner_areas, element_major,
-                                           gather, gather_index, nodal_forces, nodal_gradient,
-                                           plane_strain_identity, weighted_stress)
+                                           force_path_dtype, gather, gather_index, nodal_forces,
+                                           nodal_gradient, plane_strain_identity,
+                                           weighted_stress)
 from seatfem.model.kinematics import (check_orientation, gradient_operator, inv2,
                                       reference_geometry)
 from seatfem.model.scatter import Scatter
@@ -76,7 +77,7 @@ class Body:
         self.part, self.element, self.material = part, element, material
         self.thickness = check_range("thickness", thickness, 0.0, low_open=True)
         self.bulk_viscosity = bulk_viscosity
-        self.dtype = _force_path_dtype(dtype)
+        self.dtype = force_path_dtype(dtype)
         self.cells = np.asarray(block.cells, dtype=np.int64)
         self.n_points = mesh.n_points
         self.nodes = np.unique(self.cells)
@@ -309,14 +310,3 @@ class Body:
         d = s - np.trace(s, axis1=1, axis2=2)[:, None, None] * np.eye(3) / 3.0
         return np.sqrt(1.5 * np.einsum("eij,eij->e", d, d))
 
-
-def _force_path_dtype(dtype) -> np.dtype:
-    """``np.dtype(dtype)`` if it is float64 or float32; InputError naming ``dtype`` otherwise."""
-    try:
-        chosen = np.dtype(dtype)
-    except TypeError:
-        chosen = None
-    # (compared by name: a dtype compares equal to None, which numpy reads as float64)
-    if dtype is None or chosen is None or chosen.name not in ("float64", "float32"):
-        raise InputError(f"dtype = {dtype!r} is not allowed: must be numpy.float64 or numpy.float32")
-    return chosen

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from seatfem.errors import InputError
 from seatfem.materials.blocks import component_major_zeros
 
 
@@ -118,3 +119,20 @@ def corner_areas(x_t: np.ndarray) -> np.ndarray:
     np.multiply(ex[:-1], ey[1:], out=out[1:])
     out[1:] -= ey[:-1] * ex[1:]
     return out
+
+
+def force_path_dtype(dtype) -> np.dtype:
+    """``np.dtype(dtype)`` if it is float64 or float32, the two floating types these kernels run
+    in; InputError naming ``dtype`` otherwise.
+
+    >>> force_path_dtype("float32").name
+    'float32'
+    """
+    try:
+        chosen = np.dtype(dtype)
+    except TypeError:
+        chosen = None
+    # (compared by name: a dtype compares equal to None, which numpy reads as float64)
+    if dtype is None or chosen is None or chosen.name not in ("float64", "float32"):
+        raise InputError(f"dtype = {dtype!r} is not allowed: must be numpy.float64 or numpy.float32")
+    return chosen
