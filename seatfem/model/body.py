@@ -190,11 +190,8 @@ class Body:
         if with_damping:
             slope = bv.pressure_slope(rate, self.density, wave, length) * (J * self._volumes_t)
             C = damping_matrices(self.gradients, F2, J, slope.T)
-        if rate.shape[0] == 1:                                            # one point: itself
-            mean_rate = rate[0]
-        else:                                                             # mean over the points
-            mean_rate = np.add.reduce(rate, axis=0)
-            mean_rate /= rate.shape[0]
+        mean_rate = np.add.reduce(rate, axis=0)                          # mean over the points
+        mean_rate /= rate.shape[0]
         return mean_rate, power, C, (wave, length, age)
 
     def _forces(self, u_t, v_t, F, F2, J, P, mat_state, state, with_damping=False):

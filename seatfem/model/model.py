@@ -153,8 +153,9 @@ class Model:
     def _nodal_forces(self, q, qdot, dt, state, with_tangent: bool):
         u = self.dofs.nodal(q)
         v = self.dofs.nodal_velocity(q, qdot)
+        f = np.zeros_like(u)
         K = C = None
-        forces, body_states, contact_states = [], [], []
+        body_states, contact_states = [], []
         for body, s in zip(self.bodies, state.bodies):
             if with_tangent:
                 fb, Kb, Cb, s = body.tangent(u, v, dt, s)
@@ -163,12 +164,8 @@ class Model:
                     C = Cb if C is None else C + Cb
             else:
                 fb, s = body.internal_force(u, v, dt, s)
-            forces.append(fb)
-            body_states.append(s)
-        # the sum in body order, into a new array (the bodies' own are left as they are)
-        f = forces[0] + forces[1] if len(forces) > 1 else forces[0].copy()
-        for fb in forces[2:]:
             f += fb
+            body_states.append(s)
         x = self.points + u
         for contact, s in zip(self.contacts, state.contacts):
             if with_tangent:
