@@ -60,7 +60,7 @@ def test_command_line_overrides_the_file(tmp_path):
                     'cycles = 3\n[scene]\nfriction = 0.3\n')
     plain = dict(scene=str(path), cushion=None, frequency=None, cycles=None, settle=None,
                  mesh_size=None, integrator=None, increments_per_cycle=None, element=None,
-                 accuracy=None, mass_scaling=None, quick=False)
+                 accuracy=None, mass_scaling=None, precision=None, quick=False)
     from_file = resolve(Namespace(**plain))
     assert (from_file.run["cushion"], from_file.run["frequency_hz"], from_file.run["cycles"],
             from_file.scene.friction) == ("elastic15000", 1.0, 3, 0.3)
@@ -84,6 +84,8 @@ def test_command_line_overrides_the_file(tmp_path):
     (["--integrator", "auto", "--accuracy", "2"], "accuracy_target"),
     (["--mass-scaling", "0.5"], "mass_scaling"),
     (["--integrator", "implicit", "--mass-scaling", "2"], "mass_scaling"),
+    (["--precision", "half"], "--precision"),
+    (["--integrator", "implicit", "--precision", "float32"], "precision"),
     (["--frequency", "fast"], "--frequency"),
 ], ids=lambda v: " ".join(v) if isinstance(v, list) else None)
 def test_bad_input_exits_2_with_one_line(tmp_path, args, words):
@@ -100,6 +102,16 @@ def test_mass_scaling_from_the_command_line_reaches_the_run(tmp_path):
     assert summary["inputs"]["mass_scaling"] == 1.5
     assert summary["step_sizes"]["vibration"]["added_mass_kg"] > 0.0
     assert "mass_scaling = 1.5" in (tmp_path / "scene.toml").read_text()
+
+
+def test_precision_from_the_command_line_reaches_the_run(tmp_path):
+    result = run_cli("--quick", "--cycles", "1", "--frequency", "50", "--precision", "float32",
+                     "--no-progress", "--out", str(tmp_path))
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert "(explicit, float32, mesh 0.03 m)" in result.stdout
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["inputs"]["precision"] == "float32"
+    assert 'precision = "float32"' in (tmp_path / "scene.toml").read_text()
 
 
 def test_auto_runs_the_choosers_fidelity(tmp_path):

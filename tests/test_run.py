@@ -435,3 +435,64 @@ def test_run_checks_the_strain_range_at_the_settle_and_each_cycle(tmp_path, monk
         ("muscle", "settle", 1), ("muscle", "vibration", 2)]
     assert records[1]["last_time_s"] == pytest.approx(15.04)
     assert json.loads((tmp_path / "summary.json").read_text())["warnings"] == records
+
+
+@pytest.fixture(scope="module")
+def single_precision(tmp_path_factory):
+    return run_case(out_dir=tmp_path_factory.mktemp("float32"), precision="float32", **CASE)
+
+
+def test_float32_runs_the_cycles_in_single_precision(reference, single_precision):
+    """``precision="float32"``: the settle in float64, the cycles on float32 bodies (the
+    final state's body arrays are float32), the B amplitude within 1e-3 of the float64 run
+    (measured 7e-5 here and 1.8e-4 at 20 Hz: float32 rounding feeds the contact's penalty chatter, which
+    a cycle's amplitude averages), every history value finite."""
+    result = single_precision
+    assert result.summary["inputs"]["precision"] == "float32"
+    assert reference.summary["inputs"]["precision"] == "float64"
+    for state in result.final.system_state.bodies:
+        assert state.volumetric_rate.dtype == np.float32
+    assert result.summary["settled"] == reference.summary["settled"]     # the same settle
+    amplitude = [r.summary["pressure_B"]["amplitude_Pa"] for r in (reference, result)]
+    assert amplitude[1] == pytest.approx(amplitude[0], rel=1e-3)
+    assert amplitude[1] != amplitude[0]                                 # it did run float32
+    history = read_history(result.out_dir / "history.csv")
+    for name in HISTORY_COLUMNS:
+        if name not in ("step", "time_step_s"):
+            assert np.all(np.isfinite(history[name])), name
+    assert 'precision = "float32"' in (result.out_dir / "scene.toml").read_text()
+
+
+def test_a_float32_run_resumes_to_the_same_numbers(single_precision, tmp_path):
+    """A resume casts the checkpoint's state to the float32 twin again: same numbers."""
+    hook, _ = _stop_after(27)
+    with pytest.raises(KeyboardInterrupt):
+        run_case(out_dir=tmp_path, precision="float32", on_output=hook, **CASE)
+    with pytest.raises(InputError, match="precision = 'float64' is not allowed"):
+        run_case(out_dir=tmp_path, resume=True, **CASE)        # other inputs: refused
+    resumed = run_case(out_dir=tmp_path, resume=True, precision="float32", **CASE)
+    assert _numbers(resumed.summary) == _numbers(single_precision.summary)
+    np.testing.assert_array_equal(resumed.final.q, single_precision.final.q)
+
+
+@pytest.mark.parametrize("options, words", [
+    (dict(precision="float16"), "precision = 'float16' is not allowed: must be one of float64, float32"),
+    (dict(integrator="implicit", precision="float32"), "HHT-alpha needs float64 tangents"),
+])
+def test_bad_precision_is_refused(options, words):
+    with pytest.raises(InputError, match=words):
+        Options(**options)
+
+
+def test_auto_runs_hht_in_float64_whatever_the_precision(monkeypatch):
+    chosen = Fidelity("implicit", 0.03, 10, "a test choice", 0.01, 3.0, 1.0)
+    monkeypatch.setitem(sys.modules, "seatfem.study.fidelity",
+                        types.SimpleNamespace(choose_fidelity=lambda *a, **k: chosen))
+    sampling = Sampling.for_mode(True)
+    _, inputs, _ = prepare_inputs(None, "saf6060", 1.0, 2, None, None,
+                                  Options("auto", precision="float32"), True, sampling)
+    assert (inputs["integrator"], inputs["precision"]) == ("implicit", "float64")
+    chosen = replace(chosen, integrator="explicit", increments_per_cycle=None)
+    _, inputs, _ = prepare_inputs(None, "saf6060", 50.0, 2, None, None,
+                                  Options("auto", precision="float32"), True, sampling)
+    assert (inputs["integrator"], inputs["precision"]) == ("explicit", "float32")

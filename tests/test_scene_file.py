@@ -14,7 +14,8 @@ from seatfem.study.scene_layout import MOVED, SCENE_GROUPS, SCENE_KEYS
 DEFAULT_RUN = {"cushion": "saf6060", "frequency_hz": 20.0, "cycles": 50, "mesh_size": None,
                "integrator": "explicit", "increments_per_cycle": None, "element": "quad",
                "penalty_scale": 10.0, "prony": True, "moduli": "long-term",
-               "accuracy_target": 0.02, "mass_scaling": None, "quick": False}
+               "accuracy_target": 0.02, "mass_scaling": None, "precision": "float64",
+               "quick": False}
 
 
 def write(tmp_path, text, name="scene.toml"):
@@ -45,7 +46,8 @@ def test_round_trip_through_text(tmp_path):
     run = {"cushion": "elastic15000", "frequency_hz": 1.0 / 3.0, "cycles": 3,
            "mesh_size": 0.02, "integrator": "implicit", "increments_per_cycle": 40,
            "element": "tri", "penalty_scale": 3.5, "prony": False, "moduli": "instantaneous",
-           "accuracy_target": 0.05, "mass_scaling": None, "quick": True}
+           "accuracy_target": 0.05, "mass_scaling": None, "precision": "float64",
+           "quick": True}
     sampling = Sampling(20, 4, 2)
     back = load_scene_file(write(tmp_path, scene_file_text(scene, run, sampling, "a header")))
     assert back == SceneFile(scene, run, sampling)

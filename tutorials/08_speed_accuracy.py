@@ -230,6 +230,9 @@ assert same        # the layout changes where the numbers live, never what they 
 # amplitude moved by 1e-5 to 2e-4 (`seatfem.verification.precision`); `figures/explicit_cost.png`
 # draws both precisions. Small models gain little (×0.9 at 1k elements): there the fixed cost
 # of each numpy call, not the bytes, sets the time, which is why the study keeps float64.
+# `seatfem run --precision float32` runs the cycles of an explicit run this way (the settle
+# stays float64); at 20 Hz the cycles took 0.87× as long on the default 12 mm mesh and 0.82× on
+# a 6 mm one, and the B amplitude moved by 1.2e-4 and 3.5e-5.
 #
 # ## 2. What limits the stable step in the seat
 #

@@ -20,7 +20,7 @@ FILE_KEYS = (("cushion", "materials", "cushion"), ("frequency", "run", "frequenc
              ("mesh_size", "run", "mesh_size_m"), ("integrator", "run", "integrator"),
              ("increments_per_cycle", "run", "increments_per_cycle"),
              ("element", "run", "element"), ("accuracy", "run", "accuracy_target"),
-             ("mass_scaling", "run", "mass_scaling"))
+             ("mass_scaling", "run", "mass_scaling"), ("precision", "run", "precision"))
 
 
 def add_parser(sub) -> None:
@@ -53,6 +53,10 @@ def add_parser(sub) -> None:
                      help="explicit: scale element masses so that every element's stable step "
                           "is at least this multiple of the smallest (>= 1; default: the "
                           "chooser's with --integrator auto, else 1, none)")
+    run.add_argument("--precision", choices=("float64", "float32"),
+                     help="explicit: floating-point type of the force path in the cycles "
+                          "(float64, default; float32 halves its bytes; the settle runs "
+                          "float64)")
     run.add_argument("--quick", action="store_true", help="coarse mesh, few cycles and outputs")
     run.add_argument("--resume", action="store_true", help="go on from the checkpoint in --out")
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
@@ -101,9 +105,10 @@ def run_one(args) -> int:
         signal.signal(signal.SIGTERM, previous)
         warnings.showwarning = shown
     s = result.summary
+    single = ", float32" if s["inputs"]["precision"] == "float32" else ""
     print(f"{'resumed' if result.resumed else 'ran'} {s['inputs']['cushion']} at "
           f"{s['inputs']['frequency_hz']:g} Hz, {s['inputs']['cycles']} cycles in "
           f"{s['wall_s']['total']:.1f} s: settled B {s['settled']['pressure_B_Pa']:.4g} Pa, "
-          f"B amplitude {s['pressure_B']['amplitude_Pa']:.4g} Pa ({s['inputs']['integrator']}, "
+          f"B amplitude {s['pressure_B']['amplitude_Pa']:.4g} Pa ({s['inputs']['integrator']}{single}, "
           f"mesh {s['inputs']['mesh_size_m']:g} m); outputs in {result.out_dir}", flush=True)
     return 0

@@ -32,6 +32,11 @@ class ModelState:
     bodies: tuple
     contacts: tuple
 
+    def astype(self, dtype) -> ModelState:
+        """This state with the bodies' arrays of floating-point type ``dtype``, for the same
+        model built with bodies of that ``dtype`` (contact states are float64 either way)."""
+        return ModelState(tuple(s.astype(dtype) for s in self.bodies), self.contacts)
+
 
 class Model:
     """A mechanical system made of the parts of one mesh.

@@ -21,9 +21,11 @@ import textwrap
 import threading
 import time as clock
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable
+
+import numpy as np
 
 from seatfem.errors import InputError, check_range
 from seatfem.integrators.solution import SolutionState
@@ -96,7 +98,8 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
              progress: bool = True, *, increments_per_cycle: int | None = None,
              element: str = "quad", penalty_scale: float = 10.0, prony: bool = True,
              moduli: str = "long-term", accuracy_target: float = 0.02,
-             mass_scaling: float | None = None, sampling: Sampling | None = None,
+             mass_scaling: float | None = None, precision: str = "float64",
+             sampling: Sampling | None = None,
              checkpoint_wall_s: float = 60.0,
              on_output: Callable[[dict], None] | None = None) -> RunResult:
     """Run one case of the study and write its outputs to ``out_dir``.
@@ -149,6 +152,10 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
         least this multiple of the smallest one at the drive's start (>= 1; the added mass is
         in ``summary["step_sizes"]["vibration"]``). Default: the chooser's (``"auto"``), else 1
         (no scaling).
+    precision : {"float64", "float32"}
+        Explicit only: the floating-point type of the bodies' force path in the cycles
+        (float32: a twin of the seat on the same mesh, the settled state cast to it; the settle
+        runs float64). With ``"auto"`` it applies where central differences are chosen.
     sampling : Sampling, optional
         Outputs, frames and chunks per cycle (default :meth:`Sampling.for_mode`; an implicit
         run may lower them to its increments, see above).
@@ -173,7 +180,7 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
     """
     check_range("checkpoint_wall_s", checkpoint_wall_s, 0.0)
     options = Options(integrator, increments_per_cycle, element, penalty_scale, prony, moduli,
-                      accuracy_target, mass_scaling)
+                      accuracy_target, mass_scaling, precision)
     scene, inputs, fidelity = prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time,
                                              mesh_size, options, quick, sampling)
     sampling = sampling_of(inputs)
@@ -193,6 +200,9 @@ def run_case(scene: PaperScene | None = None, cushion: Cushion | str = "saf6060"
     resumed = checkpoint is not None
     if checkpoint is None:
         checkpoint = _settled_checkpoint(seat, sensors, inputs, out, progress, started)
+    if inputs["precision"] != "float64":
+        seat, checkpoint = _in_precision(seat, checkpoint, np.dtype(inputs["precision"]), options)
+        sensors = SeatSensors(seat)
     runner = Vibration(seat, sensors, checkpoint, out, sampling, inputs, checkpoint_wall_s,
                        on_output)
     try:
@@ -211,12 +221,24 @@ def resolved_scene_text(scene, inputs: dict, options: Options, fidelity: dict) -
     sampling it uses (not "auto"), so ``seatfem run DIR/scene.toml`` repeats it exactly."""
     run = {key: inputs[key] for key in ("cushion", "frequency_hz", "cycles", "element",
                                         "integrator", "increments_per_cycle", "penalty_scale",
-                                        "prony", "moduli", "quick", "mass_scaling")}
+                                        "prony", "moduli", "quick", "mass_scaling",
+                                        "precision")}
     run |= {"mesh_size": inputs["mesh_size_m"], "accuracy_target": options.accuracy_target}
     header = textwrap.wrap(f"The inputs of a seatfem run, resolved. Integrator requested: "
                            f"{fidelity['requested']}; used: {inputs['integrator']} "
                            f"({fidelity['reason']}).", 95)
     return scene_file_text(scene, run, sampling_of(inputs), header="\n".join(header))
+
+
+def _in_precision(seat, checkpoint: Checkpoint, dtype, options: Options):
+    """A twin of ``seat`` on the same mesh with bodies of ``dtype``, and ``checkpoint`` with
+    its state cast to them (a settled checkpoint's is float64; a later one's has ``dtype``)."""
+    twin = build_seat_model(seat.scene, seat.cushion, frequency_hz=seat.frequency_hz,
+                            mesh=seat.mesh, penalty_scale=options.penalty_scale,
+                            prony=options.prony, moduli=options.moduli, dtype=dtype)
+    solution = checkpoint.solution
+    cast = replace(solution, system_state=solution.system_state.astype(dtype))
+    return twin, replace(checkpoint, solution=cast)
 
 
 def _settled_checkpoint(seat, sensors, inputs, out, progress, started) -> Checkpoint:

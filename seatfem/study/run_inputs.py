@@ -38,6 +38,8 @@ REQUESTS = ("auto",) + INTEGRATORS
 ELEMENTS = ("quad", "tri")
 #: How the materials read their constants when a Prony series is attached.
 MODULI = ("long-term", "instantaneous")
+#: Floating-point types of the vibration's explicit force path (see ``Options.precision``).
+PRECISIONS = ("float64", "float32")
 #: Far-field element size of ``quick`` runs, m.
 QUICK_MESH_SIZE = 0.03
 #: Cycles of the study (the scene's ``n_cycles``, 50) and of a quick run when none are given.
@@ -95,6 +97,12 @@ class Options:
         at least this multiple of the smallest one at the drive's start (>= 1; 1: no scaling;
         see :func:`~seatfem.study.vibration.vibration_integrator`). None: the chooser's with
         ``"auto"``, else 1.
+    precision : {"float64", "float32"}
+        Explicit only: the floating-point type of the bodies' force path in the vibration
+        (``float32``: :class:`~seatfem.model.Body` ``dtype``, about 0.6-0.8× the increment's
+        time from 10k elements on, little below; the settle always runs float64, since its
+        Newton increments need float64 tangents). With ``"auto"`` it applies where central
+        differences are chosen; HHT runs float64.
     """
 
     integrator: str = "explicit"
@@ -105,6 +113,7 @@ class Options:
     moduli: str = "long-term"
     accuracy_target: float = 0.02
     mass_scaling: float | None = None
+    precision: str = "float64"
 
     def __post_init__(self):
         check_choice("integrator", self.integrator, REQUESTS)
@@ -127,6 +136,11 @@ class Options:
                 raise InputError(f"mass_scaling = {self.mass_scaling!r} is not allowed with "
                                  f"integrator = 'implicit': HHT-alpha has no stable step to "
                                  f"raise (leave it unset, or use explicit or auto)")
+        check_choice("precision", self.precision, PRECISIONS)
+        if self.integrator == "implicit" and self.precision != "float64":
+            raise InputError(f"precision = {self.precision!r} is not allowed with integrator = "
+                             f"'implicit': HHT-alpha needs float64 tangents (float32 is for "
+                             f"central differences: use explicit or auto)")
 
 
 def sampling_of(inputs: dict) -> Sampling:
@@ -226,6 +240,7 @@ def prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time, mesh_size,
                     else float(options.mass_scaling))
     if integrator == "implicit":
         mass_scaling = 1.0              # what auto chose, or the request; implicit has none
+    precision = options.precision if integrator == "explicit" else "float64"
     increments = None
     if integrator == "implicit":
         requested = (options.increments_per_cycle if options.increments_per_cycle is not None
@@ -237,6 +252,7 @@ def prepare_inputs(scene, cushion, frequency_hz, cycles, settle_time, mesh_size,
               "settle_time_s": float(scene.settle_time_s), "mesh_size_m": float(mesh_size),
               "integrator": integrator, "integrator_requested": options.integrator,
               "increments_per_cycle": increments, "mass_scaling": mass_scaling,
+              "precision": precision,
               "accuracy_target": options.accuracy_target if options.integrator == "auto" else None,
               "element": options.element, "penalty_scale": float(options.penalty_scale),
               "prony": options.prony, "moduli": options.moduli, "quick": bool(quick),

@@ -24,7 +24,9 @@ Tables and keys
     (explicit | implicit | auto), ``increments_per_cycle`` (implicit only; left out: one per
     output), ``accuracy_target`` (auto), ``quick``, ``mass_scaling`` (explicit: scale the
     element masses so that every element's stable step is at least this multiple of the
-    smallest; left out: the chooser's with ``auto``, else 1).
+    smallest; left out: the chooser's with ``auto``, else 1), ``precision`` (explicit:
+    ``float64`` or ``float32``, the floating-point type of the bodies' force path in the
+    cycles; the settle runs float64).
 ``[outputs]``
     ``outputs_per_cycle``, ``frames_per_cycle``, ``chunks_per_cycle`` (left out:
     :meth:`~seatfem.study.run_inputs.Sampling.for_mode`).
@@ -91,7 +93,8 @@ class SceneFile:
         ``frequency_hz``, ``cycles`` (default: the scene's ``n_cycles``, 2 when quick),
         ``mesh_size`` (None: not given), ``element``,
         ``integrator``, ``increments_per_cycle`` (None: not given), ``accuracy_target``,
-        ``quick``, ``prony``, ``moduli``, ``penalty_scale``, ``mass_scaling`` (None: not given).
+        ``quick``, ``prony``, ``moduli``, ``penalty_scale``, ``mass_scaling`` (None: not given),
+        ``precision``.
     sampling : Sampling
     """
 
@@ -259,6 +262,8 @@ def scene_file_text(scene: PaperScene, run: dict, sampling: Sampling, header: st
         ("accuracy_target", run["accuracy_target"], "auto: relative error on the B pressure"),
         ("mass_scaling", run["mass_scaling"],
          "explicit: element steps at least this times the smallest; unset: auto's, else 1"),
+        ("precision", run["precision"],
+         "explicit: float64 | float32, the force path of the cycles (the settle: float64)"),
         ("quick", run["quick"], "coarse defaults for tests")])
     table("outputs", "per cycle: history rows, field frames, checkpoint chunks", [
         (key, value, "") for key, value in asdict(sampling).items()])

@@ -22,7 +22,7 @@ TABLE_KEYS = {
     "contact": {"penalty_scale": float},
     "run": {"frequency_hz": float, "cycles": int, "settle_time_s": float, "mesh_size_m": float,
             "element": str, "integrator": str, "increments_per_cycle": int,
-            "accuracy_target": float, "quick": bool, "mass_scaling": float},
+            "accuracy_target": float, "quick": bool, "mass_scaling": float, "precision": str},
     "outputs": {"outputs_per_cycle": int, "frames_per_cycle": int, "chunks_per_cycle": int},
 }
 TYPES = {"float": float, "int": int, "bool": bool, "str": str, "tuple[float, ...]": tuple}

@@ -73,7 +73,7 @@ def _element_for(mesh, part: str):
 def build_seat_model(scene: PaperScene | None = None, cushion: Cushion | str = Cushion.SAF6060, *,
                      frequency_hz: float | None = None, mesh=None, mesh_size: float | None = None,
                      element: str = "quad", penalty_scale: float = 10.0, prony: bool = True,
-                     moduli: str = "long-term") -> SeatModel:
+                     moduli: str = "long-term", dtype=np.float64) -> SeatModel:
     """Build the seat model.
 
     Parameters
@@ -90,6 +90,9 @@ def build_seat_model(scene: PaperScene | None = None, cushion: Cushion | str = C
         Contact penalty ε = scale · M/h of the cushion elements under the slave nodes.
     prony, moduli
         Passed to the materials (Prony series on/off; long-term or instantaneous constants).
+    dtype : numpy.float64 (default) or numpy.float32
+        Floating-point type of the bodies' force path (:class:`~seatfem.model.Body`);
+        float32 is for explicit steps only (no tangents).
     """
     scene = PaperScene() if scene is None else scene
     cushion = Cushion.parse(cushion) if isinstance(cushion, str) else cushion
@@ -98,9 +101,10 @@ def build_seat_model(scene: PaperScene | None = None, cushion: Cushion | str = C
     mesh = scene.build_mesh(mesh_size=mesh_size, element=element) if mesh is None else mesh
     h = scene.thickness_m
     cushion_material = cushion.material(prony=prony, moduli=moduli)
-    cushion_body = Body(mesh, "cushion", _element_for(mesh, "cushion"), cushion_material, thickness=h)
+    cushion_body = Body(mesh, "cushion", _element_for(mesh, "cushion"), cushion_material, thickness=h,
+                        dtype=dtype)
     muscle_body = Body(mesh, "muscle", _element_for(mesh, "muscle"), muscle(prony=prony, moduli=moduli),
-                       thickness=h)
+                       thickness=h, dtype=dtype)
 
     it = RigidBody("IT", mesh.node_sets["it_boundary"], point_mass_kg=scene.it_mass_kg,
                    point_mass_position=scene.it_centre)
