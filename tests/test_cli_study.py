@@ -54,6 +54,16 @@ def test_a_study_prints_the_claims_table(tmp_path, on_threads, capsys):
     assert [c["status"] for c in record["cases"]] == ["finished", "finished"]
 
 
+def test_precision_reaches_the_cases(tmp_path, on_threads, monkeypatch):
+    seen = []
+    stand_in = sweep.run_case
+    monkeypatch.setattr(sweep, "run_case", lambda **kwargs: seen.append(kwargs["precision"])
+                        or stand_in(**kwargs))
+    assert main(["study", *ARGS, "--quiet", "--precision", "float32", "--out", str(tmp_path)]) == 0
+    assert seen == ["float32", "float32"]
+    assert json.loads((tmp_path / "study.json").read_text())["inputs"]["precision"] == "float32"
+
+
 def test_a_failed_case_exits_3_after_the_others(tmp_path, on_threads, capsys):
     on_threads.add("saf6060_20hz")
     assert main(["study", *ARGS, "--quiet", "--workers", "2", "--out", str(tmp_path)]) == 3
@@ -77,6 +87,8 @@ def test_ctrl_c_exits_130_and_says_how_to_go_on(tmp_path, on_threads, capsys):
     (["--workers", "2", "--scheduler", "tcp://127.0.0.1:1"], "not allowed with argument"),
     (["--cycles", "-1"], "cycles = -1"),
     (["--integrator", "rk4"], "--integrator"),
+    (["--precision", "float16"], "--precision"),
+    (["--integrator", "implicit", "--precision", "float32"], "precision = 'float32'"),
 ], ids=lambda v: " ".join(v) if isinstance(v, list) else None)
 def test_bad_input_exits_2_with_one_line(tmp_path, capsys, args, words):
     assert exit_code(["study", *args, "--out", str(tmp_path)]) == 2

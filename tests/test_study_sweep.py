@@ -100,6 +100,35 @@ def test_other_inputs_are_not_a_finished_case(quick_study):
     assert finished_summary(case_dir, auto) is None
 
 
+def test_a_float32_study_runs_its_explicit_cycles_in_float32(quick_study, tmp_path):
+    single = RunSettings(**QUICK, precision="float32")
+    assert single.run_kwargs(CASES[0])["precision"] == "float32"
+    assert single.inputs(CASES[0])["precision"] == "float32"
+    # a float64 case is not a finished float32 one
+    assert finished_summary(quick_study.out_dir / CASES[0].name, single.inputs(CASES[0])) is None
+    # where auto picks HHT-alpha (0.1 Hz) the case records float64
+    slow = Case(Cushion.SAF6060, 0.1)
+    assert RunSettings(quick=True, cycles=1, precision="float32").inputs(slow)["integrator"] == "implicit"
+    assert RunSettings(quick=True, cycles=1, precision="float32").inputs(slow)["precision"] == "float64"
+    with ThreadPoolExecutor(1) as pool:
+        result = run_study(tmp_path, CASES[:1], executor=pool, progress=False, precision="float32",
+                           **QUICK)
+    assert [o.status for o in result.outcomes] == ["finished"]
+    assert result.outcomes[0].summary["inputs"]["precision"] == "float32"
+    float64 = quick_study.outcomes[0].summary["pressure_B"]["amplitude_Pa"]
+    float32 = result.outcomes[0].summary["pressure_B"]["amplitude_Pa"]
+    assert float32 == pytest.approx(float64, rel=1e-3)     # measured: within 2e-4 (quick cases)
+    assert float32 != float64
+
+
+def test_float32_with_hht_is_refused_before_anything_runs(tmp_path):
+    for integrator, precision in (("implicit", "float32"), ("explicit", "float16")):
+        with pytest.raises(InputError, match="precision"):
+            run_study(tmp_path, CASES, executor=RefusingExecutor(), precision=precision,
+                      **(QUICK | {"integrator": integrator}))
+    assert not (tmp_path / "study.json").exists()
+
+
 def test_a_case_with_a_checkpoint_and_no_summary_resumes(quick_study, tmp_path, monkeypatch):
     shutil.copytree(quick_study.out_dir / CASES[0].name, tmp_path / CASES[0].name)
     (tmp_path / CASES[0].name / "summary.json").unlink()

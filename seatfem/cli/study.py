@@ -31,6 +31,9 @@ def add_parser(sub) -> None:
                        help="auto (default): the cheapest that meets the accuracy target")
     study.add_argument("--accuracy", type=float, default=0.02, metavar="E",
                        help="accuracy target of auto: relative error on the pressure at B (0.02)")
+    study.add_argument("--precision", default="float64", choices=("float64", "float32"),
+                       help="explicit cases: floating-point type of the force path in the cycles "
+                            "(float64, default; the settles and the HHT cases run float64)")
     where = study.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, default=None, metavar="N",
                        help="local worker processes (default 2)")
@@ -79,7 +82,7 @@ def run_study_command(args) -> int:
         raise InputError(f"--workers = {args.workers} is not allowed: must be >= 1")
     options = dict(quick=args.quick, cycles=args.cycles, integrator=args.integrator,
                    mesh_size=args.mesh_size, accuracy_target=args.accuracy,
-                   progress=not args.quiet)
+                   precision=args.precision, progress=not args.quiet)
     previous = signal.signal(signal.SIGTERM, terminated)
     try:
         if args.scheduler is not None:

@@ -54,27 +54,29 @@ class RunSettings:
     integrator: str = "auto"
     mesh_size: float | None = None
     accuracy_target: float = 0.02
+    precision: str = "float64"
 
     def run_kwargs(self, case: Case) -> dict:
         """Keyword arguments of ``run_case`` for ``case`` (without ``out_dir`` and ``resume``)."""
         return {"cushion": case.cushion, "frequency_hz": case.frequency_hz,
                 "cycles": self.cycles, "mesh_size": self.mesh_size,
                 "integrator": self.integrator, "quick": self.quick, "progress": False,
-                "accuracy_target": self.accuracy_target}
+                "accuracy_target": self.accuracy_target, "precision": self.precision}
+
+    def _prepared(self, case: Case) -> tuple[dict, dict]:
+        """``(inputs, fidelity)`` of ``prepare_inputs`` for ``case`` (InputError on bad input)."""
+        options = Options(integrator=self.integrator, accuracy_target=self.accuracy_target,
+                          precision=self.precision)
+        _, inputs, fidelity = prepare_inputs(None, case.cushion, case.frequency_hz, self.cycles,
+                                             None, self.mesh_size, options, self.quick,
+                                             Sampling.for_mode(self.quick))
+        return inputs, fidelity
 
     def inputs(self, case: Case) -> dict:
         """The inputs dict ``run_case`` would record for ``case`` (InputError on bad input)."""
-        _, inputs, _ = prepare_inputs(None, case.cushion, case.frequency_hz, self.cycles, None,
-                                      self.mesh_size, Options(integrator=self.integrator,
-                                                              accuracy_target=self.accuracy_target),
-                                      self.quick, Sampling.for_mode(self.quick))
-        return inputs
+        return self._prepared(case)[0]
 
     def expected_wall_s(self, case: Case) -> float | None:
-        """What ``integrator="auto"`` expects ``case`` to take on one core, s (None otherwise)."""
-        _, _, fidelity = prepare_inputs(None, case.cushion, case.frequency_hz, self.cycles, None,
-                                        self.mesh_size,
-                                        Options(integrator=self.integrator,
-                                                accuracy_target=self.accuracy_target),
-                                        self.quick, Sampling.for_mode(self.quick))
-        return fidelity["expected_wall_s"]
+        """What ``integrator="auto"`` expects ``case`` to take on one core, s (None otherwise;
+        priced in float64, so an estimate from above for ``precision="float32"``)."""
+        return self._prepared(case)[1]["expected_wall_s"]

@@ -121,8 +121,9 @@ def longest_first(cases: list[Case], expected: dict) -> list[Case]:
 
 
 def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto",
-              mesh_size=None, accuracy_target: float = 0.02, executor: Executor | None = None,
-              workers: int | None = None, progress: bool = True) -> StudyResult:
+              mesh_size=None, accuracy_target: float = 0.02, precision: str = "float64",
+              executor: Executor | None = None, workers: int | None = None,
+              progress: bool = True) -> StudyResult:
     """Run the study's cases into ``out_dir`` (see the module docstring).
 
     Parameters
@@ -140,6 +141,9 @@ def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto
         Far-field element size, m (default: each case's own).
     accuracy_target : float
         Relative error on the pressure at B that ``integrator="auto"`` aims at (0.02).
+    precision : {"float64", "float32"}
+        Floating-point type of the force path in the cycles of the explicit cases (the settles
+        and the HHT cases run float64; float32 with ``integrator="implicit"`` is refused).
     executor : concurrent.futures.Executor, optional
         Where the cases run (left open); default :func:`default_executor` with ``workers``
         processes (shut down at the end).
@@ -169,14 +173,14 @@ def run_study(out_dir, cases=None, *, quick=False, cycles=None, integrator="auto
         check_range("workers", workers, 1)
     if cycles is None:
         cycles = QUICK_CYCLES if quick else STUDY_CYCLES
-    settings = RunSettings(bool(quick), cycles, integrator, mesh_size, accuracy_target)
+    settings = RunSettings(bool(quick), cycles, integrator, mesh_size, accuracy_target, precision)
     inputs = {case: settings.inputs(case) for case in cases}     # every case checked first
     out = open_study_dir(out_dir)
     study_inputs = {"cushions": list(dict.fromkeys(c.cushion.value for c in cases)),
                     "frequencies_hz": list(dict.fromkeys(c.frequency_hz for c in cases)),
                     "quick": settings.quick, "cycles": settings.cycles,
                     "integrator": settings.integrator, "mesh_size_m": settings.mesh_size,
-                    "accuracy_target": settings.accuracy_target}
+                    "accuracy_target": settings.accuracy_target, "precision": settings.precision}
     sweep = _Sweep(out, cases, study_inputs, StudyProgress(len(cases), progress))
     for case in cases:
         summary = finished_summary(out / case.name, inputs[case])
