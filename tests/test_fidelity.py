@@ -141,7 +141,7 @@ def test_an_unmeasured_mesh_is_refused_naming_the_measured_ones():
 
 def test_a_target_below_every_checkable_setting_is_refused(monkeypatch):
     import seatfem.study.fidelity_tables as tables
-    from seatfem.study.fidelity import Band, CushionTable, MeshCost, Setting
+    from seatfem.study.fidelity_measurements import Band, CushionTable, MeshCost, Setting
     strict = CushionTable((MeshCost(0.03, 6e-5, 2e-3, 0.05, 1.5),),
                           {float("inf"): Band(20.0, (Setting("explicit", 0.03, None, 0.04),), 0.01)})
     monkeypatch.setitem(tables.TABLES, Cushion.SAF6060, strict)

@@ -11,7 +11,7 @@ where nothing was measured).
 from math import inf, nan
 
 from seatfem.study.cushions import Cushion
-from seatfem.study.fidelity import Band, CushionTable, MeshCost, Setting
+from seatfem.study.fidelity_measurements import Band, CushionTable, MeshCost, Setting
 
 #: Measured on code 1e11e8d (6 cycles a point); costs × 0.753131 (explicit) and × 0.992001 (HHT, settle).
 TABLES = {
