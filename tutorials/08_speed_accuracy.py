@@ -232,7 +232,11 @@ assert same        # the layout changes where the numbers live, never what they 
 # of each numpy call, not the bytes, sets the time, which is why the study keeps float64.
 # `seatfem run --precision float32` runs the cycles of an explicit run this way (the settle
 # stays float64); at 20 Hz the cycles took 0.87× as long on the default 12 mm mesh and 0.82× on
-# a 6 mm one, and the B amplitude moved by 1.2e-4 and 3.5e-5.
+# a 6 mm one, and the B amplitude moved by 1.2e-4 and 3.5e-5 over those 2 and 1 cycles.
+# `seatfem study --precision float32` does the same for every explicit case of a study. Over its
+# 50 cycles the B amplitudes moved by 2e-5 to 3.3e-3 — but the largest of these, Elastic 15000 at
+# 50 Hz, moves by 2.8e-3 in float64 too when its settle is made 1 µs longer: driven at 30 g
+# for 50 cycles, that case amplifies any small change, and round-off is one.
 #
 # ## 2. What limits the stable step in the seat
 #

@@ -33,7 +33,8 @@ def add_parser(sub) -> None:
                        help="accuracy target of auto: relative error on the pressure at B (0.02)")
     study.add_argument("--precision", default="float64", choices=("float64", "float32"),
                        help="explicit cases: floating-point type of the force path in the cycles "
-                            "(float64, default; the settles and the HHT cases run float64)")
+                            "(float64, default; float32 pays off on fine meshes, see --mesh-size; "
+                            "the settles and the HHT cases run float64)")
     where = study.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, default=None, metavar="N",
                        help="local worker processes (default 2)")
