@@ -234,9 +234,13 @@ assert same        # the layout changes where the numbers live, never what they 
 # stays float64); at 20 Hz the cycles took 0.87× as long on the default 12 mm mesh and 0.82× on
 # a 6 mm one, and the B amplitude moved by 1.2e-4 and 3.5e-5 over those 2 and 1 cycles.
 # `seatfem study --precision float32` does the same for every explicit case of a study. Over its
-# 50 cycles the B amplitudes moved by 2e-5 to 3.3e-3 — but the largest of these, Elastic 15000 at
-# 50 Hz, moves by 2.8e-3 in float64 too when its settle is made 1 µs longer: driven at 30 g
-# for 50 cycles, that case amplifies any small change, and round-off is one.
+# 50 cycles the B amplitudes moved by 2e-5 to 3.3e-3. How much of that is float32? Rerun each
+# case in float64 with its settle 1 µs longer, which changes the settled state by about 1e-12
+# (`bench/study_sensitivity.py`): SAF 6060 and the HHT cases then move by 1e-10 or less — the
+# foam's Prony series damps a small change away, so its float32 shift (1.6e-4, 3.2e-4) is the
+# price of float32 — while the elastic cushions' explicit cases move by 2e-5 to 2.8e-3, the size
+# of float32's shifts there: any small change grows over their 50 cycles, and differences below
+# that floor say nothing about accuracy.
 #
 # ## 2. What limits the stable step in the seat
 #

@@ -1,0 +1,145 @@
+"""How far a round-off-sized change moves a finished study's results: the floor under its errors.
+
+Each case of a study (``seatfem study`` or ``seatfem figures``, default ``runs/study``) is run
+again from the ``scene.toml`` it wrote, once exactly (``--repeat``: it must give the same B
+amplitude, which shows the rerun is the same run) and once with the settle made ``--shift``
+seconds longer (default 1 µs: the drive then starts from a settled state that differs by about
+round-off; the bench records the relative change of the settled pressure at B, IT displacement
+and contact force, 5e-14 to 4e-12 in the figures' study). The relative change of the B
+amplitude over the case's cycles is what any change of that size does to that case — float32
+arithmetic, another compiler, another summation order.
+A difference between two settings that is not larger than it says nothing about which one is
+closer to the truth.
+
+Measured on the figures' study (``bench/results/study_sensitivity.json``): the HHT cases and
+SAF 6060's explicit ones moved by 1e-10 or less (the foam's Prony series damps a small change
+away), while the elastic cushions' explicit cases at 10–50 Hz moved by 2e-5 to 2.8e-3: with no
+Prony series and a base acceleration of 1.2–30 g they carry a small change along and grow it
+(by which mechanism is not measured here).
+
+``--against DIR`` puts a second study of the same cases beside it (for instance one run with
+``seatfem study --precision float32``): the change from this study to that one, case by case.
+
+Run: ``python bench/study_sensitivity.py [--study runs/study] [--shift 1e-6] [--workers 2]
+[--cases saf6060_50hz ...] [--repeat] [--against DIR] [--scratch DIR]``. It takes about as long
+as the study did. The last line printed is one JSON object (also written to
+``bench/results/study_sensitivity.json``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import subprocess
+import sys
+import tempfile
+import time
+import tomllib
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+RESULTS = Path(__file__).resolve().parent / "results" / "study_sensitivity.json"
+
+
+def b_amplitude(case_dir: Path) -> float:
+    """The B amplitude (Pa) in a case directory's ``summary.json``."""
+    return json.loads((case_dir / "summary.json").read_text())["pressure_B"]["amplitude_Pa"]
+
+
+def settled_row(case_dir: Path) -> dict:
+    """The first row of ``history.csv``: the settled state."""
+    with open(case_dir / "history.csv", newline="") as f:
+        return next(csv.DictReader(f))
+
+
+def rerun(scene: Path, out: Path, settle_s: float | None) -> tuple[float, float]:
+    """``seatfem run scene [--settle settle_s] --out out``; ``(B amplitude, wall s)``."""
+    command = [sys.executable, "-m", "seatfem.cli", "run", str(scene), "--no-progress",
+               "--out", str(out)]
+    if settle_s is not None:
+        command[5:5] = ["--settle", repr(settle_s)]
+    started = time.perf_counter()
+    done = subprocess.run(command, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"{' '.join(command)} exited {done.returncode}: {done.stderr.strip()}")
+    return b_amplitude(out), time.perf_counter() - started
+
+
+def case_dirs(study: Path, names: list[str] | None) -> list[Path]:
+    """The finished cases of ``study`` (those with a summary and a scene file), or ``names``."""
+    found = sorted(d for d in study.iterdir()
+                   if (d / "summary.json").exists() and (d / "scene.toml").exists())
+    if names:
+        missing = sorted(set(names) - {d.name for d in found})
+        if missing:
+            raise SystemExit(f"--cases: {', '.join(missing)} not finished in {study}")
+        found = [d for d in found if d.name in names]
+    if not found:
+        raise SystemExit(f"--study = {str(study)!r}: no finished case there (run seatfem figures)")
+    return found
+
+
+def measure(case: Path, scratch: Path, shift_s: float, repeat: bool, against: Path | None) -> dict:
+    """One case's row: its B amplitude, the rerun's, the shifted rerun's, and ``against``'s."""
+    settle_s = tomllib.loads((case / "scene.toml").read_text())["run"]["settle_time_s"]
+    inputs = json.loads((case / "summary.json").read_text())["inputs"]
+    row = {"case": case.name, "integrator": inputs["integrator"],
+           "precision": inputs["precision"], "amplitude_Pa": b_amplitude(case)}
+    if repeat:
+        row["repeat_Pa"], row["repeat_wall_s"] = rerun(case / "scene.toml", scratch / f"{case.name}_repeat", None)
+        row["repeat_change"] = row["repeat_Pa"] / row["amplitude_Pa"] - 1.0
+    row["shifted_Pa"], row["shifted_wall_s"] = rerun(case / "scene.toml", scratch / f"{case.name}_shifted",
+                                                     settle_s + shift_s)
+    row["shift_change"] = row["shifted_Pa"] / row["amplitude_Pa"] - 1.0
+    # the size of the perturbation itself: the settled state, before the drive
+    before, after = settled_row(case), settled_row(scratch / f"{case.name}_shifted")
+    row["settled_changes"] = {k: float(after[k]) / float(before[k]) - 1.0
+                              for k in ("pressure_B_Pa", "it_displacement_y_m", "contact_force_N")}
+    if against is not None:
+        other = against / case.name
+        row["against_Pa"] = b_amplitude(other)
+        row["against_precision"] = json.loads((other / "summary.json").read_text())["inputs"]["precision"]
+        row["against_change"] = row["against_Pa"] / row["amplitude_Pa"] - 1.0
+    return row
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--study", type=Path, default=Path("runs/study"))
+    parser.add_argument("--shift", type=float, default=1e-6, help="settle lengthened by, s")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--cases", nargs="+", default=None)
+    parser.add_argument("--repeat", action="store_true", help="also rerun each case unchanged")
+    parser.add_argument("--against", type=Path, default=None, help="a second study of the cases")
+    parser.add_argument("--scratch", type=Path, default=None, help="where the reruns go (a temp dir)")
+    args = parser.parse_args()
+    cases = case_dirs(args.study, args.cases)
+    with tempfile.TemporaryDirectory() as temp, ThreadPoolExecutor(args.workers) as pool:
+        scratch = args.scratch or Path(temp)
+        rows = list(pool.map(lambda c: measure(c, scratch, args.shift, args.repeat, args.against), cases))
+    header = f"{'case':22s} {'integrator':10s} {'B amplitude':>12s} {'shifted':>12s} {'change':>10s}"
+    print(header + ("   against (precision)   change" if args.against else ""))
+    for r in rows:
+        line = (f"{r['case']:22s} {r['integrator']:10s} {r['amplitude_Pa']:12.4f} "
+                f"{r['shifted_Pa']:12.4f} {r['shift_change']:+10.2e}"
+                f"  (settled B {r['settled_changes']['pressure_B_Pa']:+.0e})")
+        if args.against:
+            line += f"   {r['against_Pa']:12.4f} ({r['against_precision']}) {r['against_change']:+10.2e}"
+        if "repeat_change" in r:
+            line += f"   repeat {r['repeat_change']:+.1e}"
+        print(line)
+    record = {"study": str(args.study), "shift_s": args.shift, "cases": rows,
+              "largest_shift_change": max(abs(r["shift_change"]) for r in rows)}
+    if args.against:
+        record["against"] = str(args.against)
+        record["largest_against_change"] = max(abs(r["against_change"]) for r in rows)
+        record["against_within_shift"] = [r["case"] for r in rows
+                                          if abs(r["against_change"]) <= abs(r["shift_change"])]
+    RESULTS.parent.mkdir(exist_ok=True)
+    RESULTS.write_text(json.dumps(record, indent=1) + "\n")
+    print(json.dumps(record))
+
+
+if __name__ == "__main__":
+    main()
