@@ -11,11 +11,19 @@ arithmetic, another compiler, another summation order.
 A difference between two settings that is not larger than it says nothing about which one is
 closer to the truth.
 
+It also compares the two histories of the total contact force: the first cycle in which they
+differ by more than 1 % of its range, and their largest difference over the last 10 cycles.
+
 Measured on the figures' study (``bench/results/study_sensitivity.json``): the HHT cases and
-SAF 6060's explicit ones moved by 1e-10 or less (the foam's Prony series damps a small change
-away), while the elastic cushions' explicit cases at 10–50 Hz moved by 2e-5 to 2.8e-3: with no
-Prony series and a base acceleration of 1.2–30 g they carry a small change along and grow it
-(by which mechanism is not measured here).
+SAF 6060's explicit ones moved by 1e-10 or less, and their histories never part (≤ 3e-9 of the
+range: the foam's Prony series damps a small change away). The elastic cushions' explicit cases
+at 10–50 Hz moved by 2e-5 to 2.8e-3, and their histories part: the difference grows by about an
+order of magnitude a cycle (Elastic 15000 at 50 Hz: 3e-5 N in cycle 1, 3e-3 N in cycle 3, 1.7 N
+in cycle 5) until it passes 1 % of the range in cycle 2 to 20 and stays there (0.8–12 % over the
+last 10 cycles). Their response is chaotic: instant by instant no run of them can be repeated
+under any small change, and only statistics such as the B amplitude over 10 cycles hold, to a
+fraction of a percent. Friction is not what amplifies: with ``friction = 0`` in the scene file
+Elastic 15000 at 50 Hz still moved by 1.2e-3.
 
 ``--against DIR`` puts a second study of the same cases beside it (for instance one run with
 ``seatfem study --precision float32``): the change from this study to that one, case by case.
@@ -39,6 +47,8 @@ import tomllib
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+import numpy as np
+
 RESULTS = Path(__file__).resolve().parent / "results" / "study_sensitivity.json"
 
 
@@ -47,10 +57,26 @@ def b_amplitude(case_dir: Path) -> float:
     return json.loads((case_dir / "summary.json").read_text())["pressure_B"]["amplitude_Pa"]
 
 
-def settled_row(case_dir: Path) -> dict:
-    """The first row of ``history.csv``: the settled state."""
+def history(case_dir: Path) -> list[dict]:
+    """The rows of ``history.csv`` (the first is the settled state)."""
     with open(case_dir / "history.csv", newline="") as f:
-        return next(csv.DictReader(f))
+        return list(csv.DictReader(f))
+
+
+def parting(original: list[dict], shifted: list[dict], frequency_hz: float) -> dict:
+    """When and how far two histories of the same case part, by the total contact force: the
+    first cycle in which they differ by more than 1 % of its range (None: never), and their
+    largest difference over the last 10 cycles over that range. Rows are compared by index
+    (both runs sample the same phases of their drives)."""
+    n = min(len(original), len(shifted))
+    force = np.array([[float(r["contact_force_N"]) for r in rows[:n]] for rows in (original, shifted)])
+    time = np.array([float(r["time_s"]) for r in original[:n]])
+    cycle = np.floor((time - time[0]) * frequency_hz).astype(int)
+    gap, span = np.abs(force[1] - force[0]), np.ptp(force[0])
+    parted = np.flatnonzero(gap > 0.01 * span)
+    last = cycle >= cycle.max() - 9
+    return {"parted_at_cycle": int(cycle[parted[0]]) if parted.size else None,
+            "last_cycles_difference": float(gap[last].max() / span)}
 
 
 def rerun(scene: Path, out: Path, settle_s: float | None) -> tuple[float, float]:
@@ -92,10 +118,12 @@ def measure(case: Path, scratch: Path, shift_s: float, repeat: bool, against: Pa
     row["shifted_Pa"], row["shifted_wall_s"] = rerun(case / "scene.toml", scratch / f"{case.name}_shifted",
                                                      settle_s + shift_s)
     row["shift_change"] = row["shifted_Pa"] / row["amplitude_Pa"] - 1.0
-    # the size of the perturbation itself: the settled state, before the drive
-    before, after = settled_row(case), settled_row(scratch / f"{case.name}_shifted")
-    row["settled_changes"] = {k: float(after[k]) / float(before[k]) - 1.0
+    # the size of the perturbation itself (the settled state, before the drive), and where
+    # the two histories part
+    before, after = history(case), history(scratch / f"{case.name}_shifted")
+    row["settled_changes"] = {k: float(after[0][k]) / float(before[0][k]) - 1.0
                               for k in ("pressure_B_Pa", "it_displacement_y_m", "contact_force_N")}
+    row |= parting(before, after, inputs["frequency_hz"])
     if against is not None:
         other = against / case.name
         row["against_Pa"] = b_amplitude(other)
@@ -123,7 +151,8 @@ def main() -> None:
     for r in rows:
         line = (f"{r['case']:22s} {r['integrator']:10s} {r['amplitude_Pa']:12.4f} "
                 f"{r['shifted_Pa']:12.4f} {r['shift_change']:+10.2e}"
-                f"  (settled B {r['settled_changes']['pressure_B_Pa']:+.0e})")
+                f"  (settled B {r['settled_changes']['pressure_B_Pa']:+.0e}; histories part at "
+                f"cycle {r['parted_at_cycle']}, last 10 cycles {r['last_cycles_difference']:.1e})")
         if args.against:
             line += f"   {r['against_Pa']:12.4f} ({r['against_precision']}) {r['against_change']:+10.2e}"
         if "repeat_change" in r:
