@@ -17,10 +17,10 @@ differ by more than 1 % of its range, and their largest difference over the last
 Measured on the figures' study (``bench/results/study_sensitivity.json``): the HHT cases and
 SAF 6060's explicit ones moved by 1e-10 or less, and their histories never part (≤ 3e-9 of the
 range: the foam's Prony series damps a small change away). The elastic cushions' explicit cases
-at 10–50 Hz moved by 2e-5 to 2.8e-3, and their histories part: the difference grows by about an
-order of magnitude a cycle (Elastic 15000 at 50 Hz: 3e-5 N in cycle 1, 3e-3 N in cycle 3, 1.7 N
-in cycle 5) until it passes 1 % of the range in cycle 2 to 20 and stays there (0.8–12 % over the
-last 10 cycles). Their response is chaotic: instant by instant no run of them can be repeated
+at 10–50 Hz moved by 2e-5 to 2.8e-3, and their histories part: the difference grows
+geometrically, by 2.8, 6.6 and 15 times a cycle on Elastic 15000 at 10, 20 and 50 Hz (at 50 Hz:
+3e-5 N in cycle 1, 3e-3 N in cycle 3, 1.7 N in cycle 5) and faster on Elastic 20000, until it
+passes 1 % of the range in cycle 2 to 20 and stays there (0.8–12 % over the last 10 cycles). Their response is chaotic: instant by instant no run of them can be repeated
 under any small change, and only statistics such as the B amplitude over 10 cycles hold, to a
 fraction of a percent. Friction is not what amplifies: with ``friction = 0`` in the scene file
 Elastic 15000 at 50 Hz still moved by 1.2e-3.

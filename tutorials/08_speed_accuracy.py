@@ -239,9 +239,10 @@ assert same        # the layout changes where the numbers live, never what they 
 # (`bench/study_sensitivity.py`): SAF 6060 and the HHT cases then move by 1e-10 or less — the
 # foam's Prony series damps a small change away, so its float32 shift (1.6e-4, 3.2e-4) is the
 # price of float32 — while the elastic cushions' explicit cases move by 2e-5 to 2.8e-3, the size
-# of float32's shifts there. Their response is chaotic: the two runs' contact forces part by an
-# order of magnitude a cycle and differ by more than 1 % of their range after 2 to 20 cycles, and
-# only statistics over cycles, like the B amplitude, still agree. Differences below that floor
+# of float32's shifts there. Their response is chaotic: the difference of the two runs' contact
+# forces grows geometrically (3 to 15 times a cycle on Elastic 15000, faster on Elastic 20000) and
+# passes 1 % of their range after 2 to 20 cycles; only statistics over cycles, like the B
+# amplitude, still agree. Differences below that floor
 # say nothing about accuracy.
 #
 # ## 2. What limits the stable step in the seat
