@@ -43,11 +43,12 @@ import subprocess
 import sys
 import tempfile
 import time
-import tomllib
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
+
+from seatfem.study.scene_file import read_scene_tables
 
 RESULTS = Path(__file__).resolve().parent / "results" / "study_sensitivity.json"
 
@@ -81,10 +82,9 @@ def parting(original: list[dict], shifted: list[dict], frequency_hz: float) -> d
 
 def rerun(scene: Path, out: Path, settle_s: float | None) -> tuple[float, float]:
     """``seatfem run scene [--settle settle_s] --out out``; ``(B amplitude, wall s)``."""
-    command = [sys.executable, "-m", "seatfem.cli", "run", str(scene), "--no-progress",
+    settle = [] if settle_s is None else ["--settle", repr(settle_s)]
+    command = [sys.executable, "-m", "seatfem.cli", "run", str(scene), *settle, "--no-progress",
                "--out", str(out)]
-    if settle_s is not None:
-        command[5:5] = ["--settle", repr(settle_s)]
     started = time.perf_counter()
     done = subprocess.run(command, capture_output=True, text=True)
     if done.returncode != 0:
@@ -108,7 +108,7 @@ def case_dirs(study: Path, names: list[str] | None) -> list[Path]:
 
 def measure(case: Path, scratch: Path, shift_s: float, repeat: bool, against: Path | None) -> dict:
     """One case's row: its B amplitude, the rerun's, the shifted rerun's, and ``against``'s."""
-    settle_s = tomllib.loads((case / "scene.toml").read_text())["run"]["settle_time_s"]
+    settle_s = read_scene_tables(case / "scene.toml")["run"]["settle_time_s"]
     inputs = json.loads((case / "summary.json").read_text())["inputs"]
     row = {"case": case.name, "integrator": inputs["integrator"],
            "precision": inputs["precision"], "amplitude_Pa": b_amplitude(case)}

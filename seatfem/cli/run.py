@@ -55,8 +55,8 @@ def add_parser(sub) -> None:
                           "chooser's with --integrator auto, else 1, none)")
     run.add_argument("--precision", choices=("float64", "float32"),
                      help="explicit: floating-point type of the force path in the cycles "
-                          "(float64, default; float32 halves its bytes; the settle runs "
-                          "float64)")
+                          "(float64, default; float32 pays off on fine meshes; the settle "
+                          "runs float64)")
     run.add_argument("--quick", action="store_true", help="coarse mesh, few cycles and outputs")
     run.add_argument("--resume", action="store_true", help="go on from the checkpoint in --out")
     run.add_argument("--no-progress", action="store_true", help="no progress bars")
