@@ -29,9 +29,11 @@ Elastic 15000 at 50 Hz still moved by 1.2e-3.
 ``seatfem study --precision float32``): the change from this study to that one, case by case.
 
 Run: ``python bench/study_sensitivity.py [--study runs/study] [--shift 1e-6] [--workers 2]
-[--cases saf6060_50hz ...] [--repeat] [--against DIR] [--scratch DIR]``. It takes about as long
-as the study did. The last line printed is one JSON object (also written to
-``bench/results/study_sensitivity.json``).
+[--cases saf6060_50hz ...] [--repeat] [--against DIR] [--scratch DIR] [--results FILE]``. It
+takes about as long as the study did. The last line printed is one JSON object, also written to
+``--results``: by default ``bench/results/study_sensitivity.json`` for a run over every case, and
+``bench/results/study_sensitivity_cases.json`` for a run with ``--cases`` (so that a partial
+run never replaces the full record).
 """
 
 from __future__ import annotations
@@ -51,6 +53,8 @@ import numpy as np
 from seatfem.study.scene_file import read_scene_tables
 
 RESULTS = Path(__file__).resolve().parent / "results" / "study_sensitivity.json"
+#: where a run over some of the cases (``--cases``) writes its record by default
+CASES_RESULTS = RESULTS.with_name("study_sensitivity_cases.json")
 
 
 def b_amplitude(case_dir: Path) -> float:
@@ -141,6 +145,8 @@ def main() -> None:
     parser.add_argument("--repeat", action="store_true", help="also rerun each case unchanged")
     parser.add_argument("--against", type=Path, default=None, help="a second study of the cases")
     parser.add_argument("--scratch", type=Path, default=None, help="where the reruns go (a temp dir)")
+    parser.add_argument("--results", type=Path, default=None,
+                        help="where the JSON record goes (default: see the module docstring)")
     args = parser.parse_args()
     cases = case_dirs(args.study, args.cases)
     with tempfile.TemporaryDirectory() as temp, ThreadPoolExecutor(args.workers) as pool:
@@ -165,8 +171,9 @@ def main() -> None:
         record["largest_against_change"] = max(abs(r["against_change"]) for r in rows)
         record["against_within_shift"] = [r["case"] for r in rows
                                           if abs(r["against_change"]) <= abs(r["shift_change"])]
-    RESULTS.parent.mkdir(exist_ok=True)
-    RESULTS.write_text(json.dumps(record, indent=1) + "\n")
+    results = args.results or (RESULTS if args.cases is None else CASES_RESULTS)
+    results.parent.mkdir(parents=True, exist_ok=True)
+    results.write_text(json.dumps(record, indent=1) + "\n")
     print(json.dumps(record))
 
 

@@ -5,6 +5,7 @@ import subprocess
 import sys
 from dataclasses import replace
 
+import numpy as np
 import pytest
 
 import seatfem.study.run as run_module
@@ -228,3 +229,18 @@ def test_killed_run_resumes_to_the_same_result(tmp_path, how):
     summary = json.loads((out / "summary.json").read_text())
     assert summary["pressure_B"] == reference.summary["pressure_B"]
     assert summary["peaks"] == json.loads(json.dumps(reference.summary["peaks"]))
+
+
+def test_settle_only_run_says_so_and_writes_no_nan(tmp_path, capsys):
+    from seatfem.study.outputs import read_history
+
+    assert main(["run", "--quick", "--cycles", "0", "--no-progress", "--out", str(tmp_path)]) == 0
+    line = capsys.readouterr().out.strip().splitlines()[-1]
+    assert "0 cycles" in line and "settle only, no vibration" in line and "nan" not in line
+    text = (tmp_path / "history.csv").read_text()
+    assert "nan" not in text.lower()
+    header, settled = (row.split(",") for row in text.splitlines()[:2])
+    assert settled[header.index("time_step_s")] == ""           # no increment taken yet
+    history = read_history(tmp_path / "history.csv")
+    assert np.isnan(history["time_step_s"][0])
+    assert np.isfinite(history["pressure_B_Pa"][0]) and history["pressure_B_Pa"][0] > 0.0

@@ -97,16 +97,18 @@ if QUICK:
 #
 # Each case directory holds `summary.json` (inputs, the settled sensors, peaks, the amplitude
 # of B, energies, the fidelity and its reason), `history.csv` (every sensor at every output
-# time; the first row, step `settle`, is the settled state) and `fields.pvd` with the frames
-# for ParaView. A small reader for the history:
+# time; the first row, step `settle`, is the settled state, whose `time_step_s` cell is empty:
+# it has taken no increment) and `fields.pvd` with the frames for ParaView. A small reader for
+# the history:
 
 # +
 def history(case_dir: Path) -> dict[str, np.ndarray]:
-    """Columns of ``history.csv`` as float arrays (the ``step`` column kept as text)."""
+    """Columns of ``history.csv`` as float arrays (the ``step`` column kept as text, an empty
+    cell read as NaN)."""
     with open(case_dir / "history.csv", newline="") as handle:
         rows = list(csv.DictReader(handle))
     columns = {key: [row[key] for row in rows] for key in rows[0]}
-    return {key: np.array(values if key == "step" else [float(v) for v in values])
+    return {key: np.array(values if key == "step" else [float(v) if v else math.nan for v in values])
             for key, values in columns.items()}
 
 

@@ -1,21 +1,16 @@
-"""The ``seatfem`` command line.
+"""The seatfem command line: verify the methods, run one case or a study, redraw the figures.
 
-    seatfem verify [--json]        run every verification problem and print a table
-    seatfem figures [--quick]      regenerate the figures in figures/
-    seatfem run [SCENE.toml] [--cushion C] [--frequency HZ] [--cycles N] [--settle S]
-                [--mesh-size M] [--integrator auto|explicit|implicit]
-                [--increments-per-cycle N] [--element quad|tri] [--accuracy E] [--quick]
-                [--resume] --out DIR
-                                   one case: settle, then N cycles of base motion
-    seatfem study [--quick] [--cushions C ...] [--frequencies F ...] [--cycles N]
-                  [--mesh-size M] [--integrator auto|explicit|implicit]
-                  [--workers N | --scheduler ADDRESS] --out DIR
-                                   every cushion x frequency, and the claims table
+    seatfem verify     run every verification problem and print a table
+    seatfem figures    regenerate the figures in figures/
+    seatfem run        one case: settle, then cycles of base motion
+    seatfem study      every cushion x frequency, and the claims table
 
-Each subcommand lives in its own module (:mod:`seatfem.cli.verify`, :mod:`seatfem.cli.figures`,
-:mod:`seatfem.cli.run`, :mod:`seatfem.cli.study`) with an ``add_parser(subparsers)`` that declares its options and the
-function that runs it. Errors in the input exit with code 2 and one line on stderr; a numerical
-failure exits with code 3 and names the time, step and element or node where it happened.
+``seatfem COMMAND --help`` lists each command's options (they are declared once, in the
+command's module). Each subcommand lives in its own module (:mod:`seatfem.cli.verify`,
+:mod:`seatfem.cli.figures`, :mod:`seatfem.cli.run`, :mod:`seatfem.cli.study`) with an
+``add_parser(subparsers)`` that declares its options and the function that runs it. Errors in
+the input exit with code 2 and one line on stderr; a numerical failure exits with code 3 and
+names the time, step and element or node where it happened.
 """
 
 from __future__ import annotations
@@ -28,9 +23,15 @@ from seatfem.cli.parser import Parser
 from seatfem.errors import InputError, NumericalFailure
 
 
+#: the exit codes, shown under ``seatfem --help``
+EXIT_CODES = ("exit codes: 0 done, 1 a verification failed, 2 bad input (one line naming the "
+              "parameter), 3 numerical failure (with the time, step and element or node), "
+              "130 interrupted")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The parser of every subcommand."""
-    parser = Parser(prog="seatfem", description=__doc__.split("\n\n")[0])
+    parser = Parser(prog="seatfem", description=__doc__.split("\n\n")[0], epilog=EXIT_CODES)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
     verify.add_parser(sub)
     figures.add_parser(sub)

@@ -106,9 +106,12 @@ def run_one(args) -> int:
         warnings.showwarning = shown
     s = result.summary
     single = ", float32" if s["inputs"]["precision"] == "float32" else ""
+    cycles = s["inputs"]["cycles"]
+    amplitude = (f"B amplitude {s['pressure_B']['amplitude_Pa']:.4g} Pa" if cycles
+                 else "settle only, no vibration")
     print(f"{'resumed' if result.resumed else 'ran'} {s['inputs']['cushion']} at "
-          f"{s['inputs']['frequency_hz']:g} Hz, {s['inputs']['cycles']} cycles in "
+          f"{s['inputs']['frequency_hz']:g} Hz, {cycles} cycle{'' if cycles == 1 else 's'} in "
           f"{s['wall_s']['total']:.1f} s: settled B {s['settled']['pressure_B_Pa']:.4g} Pa, "
-          f"B amplitude {s['pressure_B']['amplitude_Pa']:.4g} Pa ({s['inputs']['integrator']}{single}, "
+          f"{amplitude} ({s['inputs']['integrator']}{single}, "
           f"mesh {s['inputs']['mesh_size_m']:g} m); outputs in {result.out_dir}", flush=True)
     return 0

@@ -5,7 +5,8 @@ with :func:`os.replace`, which is atomic on POSIX and Windows: a reader (or a ru
 sees either the old file or the new one, never half of one.
 
 * ``history.csv`` — one row per output time, the columns :data:`HISTORY_COLUMNS` (units in the
-  names);
+  names); every cell a finite number but ``time_step_s`` of the first row, which is empty (the
+  vibration's start state has taken no increment yet);
 * ``summary.json`` — inputs, mesh statistics, masses, step sizes, the settled value and the
   per-step extremes of each sensor, the amplitude of sensor B (:func:`b_amplitude`);
 * ``fields.pvd`` + ``fields/fields_NNNN.vtu`` — ParaView frames (:class:`FrameWriter`).
@@ -101,21 +102,35 @@ def history_row(step: str, solution, reading) -> dict:
 
 def history_csv(rows: list[dict]) -> str:
     """The rows as CSV text with the header :data:`HISTORY_COLUMNS` (floats with 17 digits, so
-    that a value read back is the value written)."""
+    that a value read back is the value written; a step size that is not a number, that of a
+    state before its first increment, as an empty cell: the CSV way to say "no value", which
+    spreadsheets and ``pandas.read_csv`` read as missing)."""
     stream = io.StringIO()
     writer = csv.writer(stream, lineterminator="\n")
     writer.writerow(HISTORY_COLUMNS)
     for row in rows:
-        writer.writerow([repr(row[c]) if isinstance(row[c], float) else row[c]
-                         for c in HISTORY_COLUMNS])
+        writer.writerow([_cell(row[c]) for c in HISTORY_COLUMNS])
     return stream.getvalue()
 
 
+def _cell(value) -> str:
+    """A history value as CSV text: ``repr`` of a finite float, "" for NaN, else ``str``.
+
+    >>> _cell(0.1), _cell(float("nan")), _cell("settle")
+    ('0.1', '', 'settle')
+    """
+    if isinstance(value, float):
+        return repr(value) if math.isfinite(value) else ""
+    return str(value)
+
+
 def read_history(path: str | Path) -> dict[str, np.ndarray]:
-    """``history.csv`` back as columns: ``{name: (n_rows,) array}`` (``step`` as strings)."""
+    """``history.csv`` back as columns: ``{name: (n_rows,) array}`` (``step`` as strings, an
+    empty cell as NaN)."""
     with open(path, newline="") as stream:
         rows = list(csv.DictReader(stream))
-    return {c: np.array([r[c] for r in rows], dtype=object if c == "step" else float)
+    return {c: np.array([r[c] for r in rows], dtype=object) if c == "step" else
+            np.array([float(r[c]) if r[c] else math.nan for r in rows])
             for c in HISTORY_COLUMNS}
 
 
