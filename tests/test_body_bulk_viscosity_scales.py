@@ -73,3 +73,36 @@ def test_power_is_exact_with_kept_scales():
 def test_wave_speed_interval_must_be_a_whole_number_of_calls(bad):
     with pytest.raises(InputError, match="wave_speed_interval"):
         BulkViscosity(wave_speed_interval=bad)
+
+
+def test_an_evaluating_call_asks_the_material_for_stress_and_modulus_at_once(monkeypatch):
+    """The calls that refresh the scales share one kinematics and one principal response
+    between the stress and the modulus (``stress_and_modulus``); the others ask for the stress
+    alone. The forces and states are those of the two separate calls, bit for bit."""
+    mesh, body, v = setup(3)
+    calls = []
+    material = type(body.material)
+    for name in ("first_piola_kirchhoff", "stress_and_modulus", "dilatational_modulus"):
+        real = getattr(material, name)
+        monkeypatch.setattr(material, name, lambda self, *a, _r=real, _n=name, **k:
+                            calls.append(_n) or _r(self, *a, **k))
+    state, separate = body.initial_state(), body.initial_state()
+    for k in range(5):
+        u = squeezed(mesh, 0.05 * k)
+        calls.append("|")
+        f, state = body.internal_force(u, v, 1e-5, state)
+        F = body.deformation_gradient(u)
+        P, new = material.first_piola_kirchhoff(body.material, F, separate.material, 1e-5)
+        M = material.dilatational_modulus(body.material, F, new)
+        P2, new2, M2 = material.stress_and_modulus(body.material, F, separate.material, 1e-5)
+        assert np.array_equal(P, P2) and np.array_equal(M, M2)
+        assert all(np.array_equal(a, b) for a, b in zip(new.arms, new2.arms))
+        separate = state
+    per_call = " ".join(calls).split("|")
+    assert [c.split()[0] for c in per_call[1:]] == [
+        "stress_and_modulus", "first_piola_kirchhoff", "first_piola_kirchhoff",
+        "stress_and_modulus", "first_piola_kirchhoff"]
+    # at rest nothing asks for a modulus
+    calls.clear()
+    body.internal_force(squeezed(mesh, 0.1), None, 1e-5, state)
+    assert calls == ["first_piola_kirchhoff"]

@@ -3,7 +3,11 @@ versus a batch, and the Prony factors a material keeps between calls."""
 
 import numpy as np
 
-from seatfem.materials import saf6060, saf6060_foam
+import pytest
+
+from seatfem.materials import (NeoHookean, SaintVenantKirchhoff, Viscoelastic, elastic15000,
+                               muscle, muscle_polynomial, saf6060, saf6060_foam)
+from seatfem.materials.hyperelastic import kinematics
 from seatfem.materials.kinematics import PlaneStrainKinematics, expm1_over
 
 
@@ -57,3 +61,48 @@ def test_prony_factors_follow_the_increment():
         P_fresh, state_fresh = saf6060().first_piola_kirchhoff(F, None, dt)
         assert np.array_equal(P, P_fresh)
         assert all(np.array_equal(a, b) for a, b in zip(state.arms, state_fresh.arms))
+
+
+def _deformations(plane: bool, n: int = 40) -> np.ndarray:
+    """``n`` deformation gradients (n, 1, 3, 3): plane strain, or with out-of-plane terms."""
+    rng = np.random.default_rng(2)
+    F = np.zeros((n, 1, 3, 3))
+    F[..., :2, :2] = np.eye(2) + 0.15 * rng.standard_normal((n, 1, 2, 2))
+    F[..., 2, 2] = 1.0
+    if not plane:
+        F += 0.05 * rng.standard_normal(F.shape)
+    return F
+
+
+@pytest.mark.parametrize("plane", [True, False], ids=["plane strain", "general F"])
+@pytest.mark.parametrize("material", [
+    saf6060(), muscle(), elastic15000(), saf6060_foam(), muscle_polynomial(),
+    SaintVenantKirchhoff(E=1e4, nu=0.3, density=60.0),
+    Viscoelastic(NeoHookean(mu=3e3, K=2e4, density=60.0), g=[0.3], tau=[0.1], k=[0.1])],
+    ids=["saf6060", "muscle", "elastic15000", "foam alone", "polynomial alone", "svk",
+         "prony with g != k"])
+def test_stress_and_modulus_equals_the_two_calls_bit_for_bit(material, plane):
+    F = _deformations(plane)
+    state = material.initial_state(F.shape[:-2])
+    if state is not None:                     # a history to relax from
+        _, state = material.first_piola_kirchhoff(F[::-1], state, 1e-3)
+    P, new = material.first_piola_kirchhoff(F, state, 1e-3)
+    M = material.dilatational_modulus(F, new)
+    P2, new2, M2 = material.stress_and_modulus(F, state, 1e-3)
+    assert np.array_equal(P, P2) and np.array_equal(M, M2) and M.shape == F.shape[:-2]
+    if new is not None:
+        assert all(np.array_equal(a, b) for a, b in zip(new.arms, new2.arms))
+        assert np.array_equal(new.instantaneous, new2.instantaneous)
+
+
+def test_a_polynomial_stress_takes_no_logarithm_of_the_stretches():
+    """``log_lam`` of plane-strain kinematics is evaluated on first use; the polynomial (which
+    reads λ_a and ln J only) never uses it, the hyperfoam does."""
+    F = _deformations(True)
+    kin = kinematics(F)
+    muscle_polynomial().response(kin)
+    assert "log_lam" not in vars(kin)
+    saf6060_foam().response(kin)
+    assert "log_lam" in vars(kin)
+    e1 = kin.log_lam[0]
+    assert np.array_equal(e1, np.log(kin.lam[0]))

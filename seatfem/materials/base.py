@@ -75,6 +75,24 @@ class Material(ABC):
         The explicit stable step uses the wave speed ``c_d = √(M/ρ)``.
         """
 
+    def stress_and_modulus(self, F: np.ndarray, state=None, dt: float = 0.0):
+        """:meth:`first_piola_kirchhoff` and the :meth:`dilatational_modulus` at the same F.
+
+        An explicit body that refreshes its bulk viscosity's wave speeds asks for both at once;
+        a material that can share the kinematics and the principal response between the two
+        (the hyperelastic ones, and the Prony series on top of them) overrides this, with the
+        same numbers as the two calls. This default makes the two calls, the modulus at the
+        new state.
+
+        Returns
+        -------
+        P : (..., 3, 3) Pa
+        new_state
+        M : (...) Pa
+        """
+        P, new_state = self.first_piola_kirchhoff(F, state, dt)
+        return P, new_state, self.dilatational_modulus(F, new_state)
+
     # --- small-strain constants ----------------------------------------------------------
     @property
     @abstractmethod

@@ -43,6 +43,11 @@ def tangent_from_response(kin, response: PrincipalResponse) -> np.ndarray:
 class Hyperelastic(Material):
     """Stateless isotropic hyperelastic material ``W(λ₁, λ₂, λ₃)``; ``τ_a = ∂W/∂e_a``."""
 
+    #: whether :meth:`principal_response` and :meth:`principal_energy` read the logarithmic
+    #: stretches ``log_lam``; a model that does not (one written in λ_a and ln J) sets it False
+    #: and receives None there, and plane-strain kinematics then skip the logarithm of λ₁
+    reads_log_stretches: bool = True
+
     @abstractmethod
     def principal_response(self, lam: tuple, log_lam: tuple, J, log_J, *, pairs=PAIRS,
                            tangent: bool | str = False) -> PrincipalResponse:
@@ -50,7 +55,8 @@ class Hyperelastic(Material):
 
         Parameters
         ----------
-        lam, log_lam : tuples of three arrays (...) or floats: λ_a and e_a = ln λ_a
+        lam, log_lam : tuples of three arrays (...) or floats: λ_a and e_a = ln λ_a (log_lam
+            None for a model whose :attr:`reads_log_stretches` is False)
         J, log_J : (...) arrays: det F and ln det F
         pairs : index pairs for θ_ab
         tangent : also return ``dtau``; ``"diagonal"``: only its diagonal ``dtau[a][a]`` is needed
@@ -61,17 +67,36 @@ class Hyperelastic(Material):
     def principal_energy(self, lam: tuple, log_lam: tuple, J, log_J) -> np.ndarray:
         """Strain energy per unit reference volume W in J/m³, shape (...)."""
 
+    def _log_stretches(self, kin):
+        """``kin.log_lam`` for a model that reads it, else None (see :attr:`reads_log_stretches`)."""
+        return kin.log_lam if self.reads_log_stretches else None
+
     # --- the Material interface --------------------------------------------------------------
     def response(self, kin, *, tangent: bool = False) -> PrincipalResponse:
         """Principal response at the stretches of ``kin``; a stress alone needs θ₁₂ (plane strain)
         or no θ at all (eigen route)."""
         pairs = PAIRS if tangent else (PAIRS[:1] if kin.plane else ())
-        return self.principal_response(kin.lam, kin.log_lam, kin.J, kin.log_J, pairs=pairs,
+        return self.principal_response(kin.lam, self._log_stretches(kin), kin.J, kin.log_J, pairs=pairs,
                                        tangent=tangent)
+
+    def stress_wave_response(self, kin, full: bool = False) -> PrincipalResponse:
+        """One response for a stress and its dilatational modulus: τ_a, the θ a stress needs
+        (θ₁₂ in plane strain) and (at least) the diagonal of ∂τ_a/∂e_b (every entry with
+        ``full``). Its τ and θ are those of :meth:`response`, its ∂τ those of
+        :meth:`wave_response`."""
+        return self.principal_response(kin.lam, self._log_stretches(kin), kin.J, kin.log_J,
+                                       pairs=PAIRS[:1] if kin.plane else (),
+                                       tangent=True if full else "diagonal")
 
     def _stress_kernel(self, F, state, dt, out=None):
         kin = kinematics(F)
         return stress_from_response(kin, self.response(kin), None if out is None else out[0]), None
+
+    def _stress_modulus_kernel(self, F, state, dt, out=None):
+        kin = kinematics(F)
+        r = self.stress_wave_response(kin)
+        results = stress_from_response(kin, r), None, dilatational_modulus(r)
+        return results if out is None else fill(out, results)
 
     def _tangent_kernel(self, F, state, dt, out=None):
         kin = kinematics(F)
@@ -88,7 +113,7 @@ class Hyperelastic(Material):
     def wave_response(self, kin, full: bool = False) -> PrincipalResponse:
         """τ_a and (at least) the diagonal of ∂τ_a/∂e_b: all the dilatational modulus needs;
         ``full`` asks for every entry of ∂τ_a/∂e_b."""
-        return self.principal_response(kin.lam, kin.log_lam, kin.J, kin.log_J, pairs=(),
+        return self.principal_response(kin.lam, self._log_stretches(kin), kin.J, kin.log_J, pairs=(),
                                        tangent=True if full else "diagonal")
 
     def _modulus_kernel(self, F, state, out=None):
@@ -98,10 +123,13 @@ class Hyperelastic(Material):
     def dilatational_modulus(self, F, state=None):
         return blockwise(self._modulus_kernel, F, None, block=blocks.STRESS_BLOCK)[0]
 
+    def stress_and_modulus(self, F, state=None, dt=0.0):
+        return blockwise(self._stress_modulus_kernel, F, None, dt, block=blocks.STRESS_BLOCK)
+
     def strain_energy(self, F: np.ndarray) -> np.ndarray:
         """Strain energy density W(F) in J/m³, shape (...)."""
         kin = kinematics(F)
-        return self.principal_energy(kin.lam, kin.log_lam, kin.J, kin.log_J)
+        return self.principal_energy(kin.lam, self._log_stretches(kin), kin.J, kin.log_J)
 
     def principal_kirchhoff(self, lam: np.ndarray) -> np.ndarray:
         """Principal Kirchhoff stresses for principal stretches ``lam`` (..., 3); returns (..., 3)."""

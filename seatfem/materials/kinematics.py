@@ -25,6 +25,8 @@ Two routes:
 
 from __future__ import annotations
 
+from functools import cached_property
+
 import numpy as np
 
 from seatfem.errors import NumericalFailure
@@ -131,9 +133,14 @@ class PlaneStrainKinematics:
         check_jacobian(J)
         lam1 = self.Q + self.R
         self.log_J = np.log(J)
-        e1 = np.log(lam1)
         self.lam = (lam1, np.divide(J, lam1), 1.0)
-        self.log_lam = (e1, np.subtract(self.log_J, e1), 0.0)
+
+    @cached_property
+    def log_lam(self) -> tuple:
+        """``(e₁, e₂, 0.0)``, evaluated on first use: a model written in λ_a and ln J alone (the
+        polynomial) never pays for the logarithm."""
+        e1 = np.log(self.lam[0])
+        return (e1, np.subtract(self.log_J, e1), 0.0)
 
     def directions(self):
         """Return ``(c1, s1, c2, s2)``: cosines and sines of the reflection and rotation angles.

@@ -30,6 +30,8 @@ class Polynomial(Hyperelastic):
     (54300, 547536)
     """
 
+    reads_log_stretches = False          # invariants of β̄_a = J^(−2/3) λ_a² and J only
+
     def __init__(self, C10=0.0, C01=0.0, C20=0.0, C11=0.0, C02=0.0, D1=0.0, D2=0.0, *, density: float):
         super().__init__(density)
         self.C10, self.C01, self.C20, self.C11, self.C02 = (float(c) for c in (C10, C01, C20, C11, C02))

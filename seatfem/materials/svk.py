@@ -19,6 +19,8 @@ from seatfem.materials.principal import PrincipalResponse
 class SaintVenantKirchhoff(IsotropicElastic):
     """SVK material with Young's modulus ``E`` (Pa), Poisson's ratio ``nu``, ``density`` (kg/m³)."""
 
+    reads_log_stretches = False          # Green strains ½(λ_a² − 1) only
+
     def principal_response(self, lam, log_lam, J, log_J, *, pairs=PAIRS, tangent=False):
         beta = tuple(x * x for x in lam)
         green = tuple(0.5 * (b - 1.0) for b in beta)

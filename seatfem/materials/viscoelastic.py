@@ -172,12 +172,19 @@ class Viscoelastic(Material):
             arms.append(new)
         return tuple(arms), S, history, gamma
 
-    def _kernel(self, F, state, dt, tangent, out=None):
+    def _kernel(self, F, state, dt, tangent, with_modulus=False, out=None):
+        """``(P, new_state)``; with ``tangent`` ``(P, A, new_state)``; with ``with_modulus``
+        ``(P, new_state, M)``, M the dilatational modulus from the same principal response."""
         kin = kinematics(F)
         if state is None:
             state = self.initial_state(np.shape(kin.J))
-        r0 = self.base.response(kin, tangent=tangent).scaled(*self.instantaneous_factors)
-        out_P, out_state = (None, None) if out is None else (out[0], out[-1])
+        factors = self.instantaneous_factors
+        if with_modulus:                       # unequal factors need every ∂τ_a/∂e_b
+            response = self.base.stress_wave_response(kin, full=factors[0] != factors[1])
+        else:
+            response = self.base.response(kin, tangent=tangent)
+        r0 = response.scaled(*factors)
+        out_P, out_state = (None, None) if out is None else (out[0], out[2 if tangent else 1])
         if kin.plane:
             S0, S_vol = plane_pull_back(kin, r0, not self._merged, (None, None) if out is None else
                                          (out_state.instantaneous, out_state.volumetric))
@@ -191,6 +198,11 @@ class Viscoelastic(Material):
                                              out=None if out is None else out_state.arms)
         P = push_forward(kin, S, out_P)
         new_state = ViscoelasticState(S0, S_vol, arms)
+        if with_modulus:
+            M = dilatational_modulus(r0)
+            if out is not None:
+                out[2][...] = M
+            return P, new_state, M
         if not tangent:
             return P, new_state
         f_dev = 1.0 - float(np.sum(self.g * (1.0 - np.array(gamma))))
@@ -208,6 +220,9 @@ class Viscoelastic(Material):
 
     def stress_and_tangent(self, F, state=None, dt=0.0):
         return blockwise(self._kernel, F, state, dt, True, block=blocks.TANGENT_BLOCK)
+
+    def stress_and_modulus(self, F, state=None, dt=0.0):
+        return blockwise(self._kernel, F, state, dt, False, True, block=blocks.STRESS_BLOCK)
 
     def _modulus_kernel(self, F, state, out=None):
         factors = self.instantaneous_factors        # unequal factors need every ∂τ_a/∂e_b

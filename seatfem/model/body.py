@@ -41,10 +41,10 @@ from seatfem.model.element_kernels import (component_major, corner_areas, elemen
                                            force_path_dtype, gather, gather_index, nodal_forces,
                                            nodal_gradient, plane_strain_identity,
                                            weighted_stress)
-from seatfem.model.kinematics import (check_orientation, gradient_operator, inv2,
+from seatfem.model.kinematics import (check_orientation, gradient_operator, hrz_mass, inv2,
                                       reference_geometry)
 from seatfem.model.scatter import Scatter
-from seatfem.model.time_step import (eigenvalue_time_steps, quad_time_steps,
+from seatfem.model.time_step import (eigenvalue_time_steps, element_lengths, quad_time_steps,
                                      triangle_time_steps, viscous_reduction)
 
 
@@ -107,21 +107,13 @@ class Body:
         self._bv_coefficients = (None, None)      # (c_d, L_e, their pressure coefficients)
         self.scatter = Scatter(self.cells, self.n_points, self.dtype)
         self.density = float(material.density)
-        self.element_mass = self._hrz_mass()                              # (n_el, n_en)
+        self.element_mass = hrz_mass(element, self.reference, self.density, self.thickness,
+                                     self.part)                           # (n_el, n_en)
         self.hourglass = self._hourglass() if isinstance(element, Quad4R) else None
 
     @property
     def n_elements(self) -> int:
         return len(self.cells)
-
-    def _hrz_mass(self) -> np.ndarray:
-        points, weights = self.element.mass_quadrature
-        N = self.element.shape_functions(points)                          # (n_qp, n_en)
-        geometry = reference_geometry(self.reference, self.element.shape_gradients(points),
-                                      weights, self.thickness, part=self.part)
-        diag = self.density * geometry.volumes @ (N * N)                  # (n_el, n_en)
-        total = self.density * geometry.volumes.sum(axis=1)               # (n_el,)
-        return diag * (total / diag.sum(axis=1))[:, None]
 
     def _hourglass(self) -> HourglassControl:
         b = self.gradients[:, 0]                                          # (n_el, 4, 2)
@@ -151,34 +143,32 @@ class Body:
                 check_orientation(corner.T, self.first_element, self.part, "corner area")
         return u_t, element_major(F2, out=self._F_buffer), F2, J
 
-    def _lengths(self, x_t: np.ndarray) -> np.ndarray:
-        """Characteristic element length ``L_e = c_d Δt_e`` (n_el,) in the configuration
-        ``x_t (2, n_en, n_el)``."""
-        if self.element.time_step_formula == "quad4":
-            return quad_time_steps(x_t, 1.0)
-        if self.element.time_step_formula == "tri3":
-            return triangle_time_steps(x_t, 1.0)
-        area = self.volumes.sum(axis=1) / self.thickness
-        return np.sqrt(area) / 2.0
+    def _moving(self, v_t: np.ndarray | None) -> bool:
+        """Whether the bulk viscosity acts: it is on and some node of the body moves."""
+        return self.bulk_viscosity is not None and v_t is not None and bool(v_t.any())
 
-    def _wave_speed(self, u_t, F, mat_state, state: BodyState
+    def _wave_speed(self, u_t, F, mat_state, state: BodyState, modulus=None
                     ) -> tuple[np.ndarray, np.ndarray, int]:
         """``c_d (n_qp, n_el)`` and ``L_e (n_el,)`` for the bulk viscosity and their age: the
-        state's, or freshly evaluated every ``wave_speed_interval`` calls."""
-        age = state.wave_speed_age + 1
-        if state.wave_speed is not None and age < self.bulk_viscosity.wave_speed_interval:
-            return state.wave_speed, state.element_length, age
-        modulus = self.material.dilatational_modulus(F, mat_state).T
-        return np.sqrt(modulus / self.density), self._lengths(self._reference_t + u_t), 0
+        state's, or freshly evaluated every ``wave_speed_interval`` calls (from ``modulus (n_el,
+        n_qp)``, the material's dilatational modulus at F, when the caller has it)."""
+        if not self.bulk_viscosity.scales_due(state.wave_speed, state.wave_speed_age):
+            return state.wave_speed, state.element_length, state.wave_speed_age + 1
+        if modulus is None:
+            modulus = self.material.dilatational_modulus(F, mat_state)
+        lengths = element_lengths(self.element.time_step_formula, self._reference_t + u_t,
+                                  self.volumes.sum(axis=1) / self.thickness)
+        return np.sqrt(modulus.T / self.density), lengths, 0
 
-    def _bulk_viscous(self, stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping):
+    def _bulk_viscous(self, stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping,
+                      modulus=None):
         """Add the bulk-viscous ``dV · P = dV · p cof F`` into ``stress_volume (2, 2, n_qp,
         n_el)``; return the element-mean rate ``(n_el,)``, the power (W), with_damping the
         element damping matrices, and the wave speed and length with their age (formulas in
         :mod:`.bulk_viscosity_kernels`)."""
         Fd = nodal_gradient(self._gradients_t, v_t, out=self._rate_buffer)   # Ḟ (2, 2, q, e)
         rate = volumetric_rate(Fd, F2, J)                                  # (n_qp, n_el)
-        wave, length, age = self._wave_speed(u_t, F, mat_state, state)
+        wave, length, age = self._wave_speed(u_t, F, mat_state, state, modulus)
         bv = self.bulk_viscosity
         if self._bv_coefficients[0] is not wave or self._bv_coefficients[1] is not length:
             self._bv_coefficients = (wave, length) + bv.coefficients(self.density, wave, length)
@@ -194,15 +184,17 @@ class Body:
         mean_rate /= rate.shape[0]
         return mean_rate, power, C, (wave, length, age)
 
-    def _forces(self, u_t, v_t, F, F2, J, P, mat_state, state, with_damping=False):
+    def _forces(self, u_t, v_t, F, F2, J, P, mat_state, state, with_damping=False,
+                moving=False, modulus=None):
         """Component-major element forces ``(2, n_en, n_el)`` (a work array of the body),
-        optional damping matrices ``(n_el, 2 n_en, 2 n_en)`` and the trial state."""
+        optional damping matrices ``(n_el, 2 n_en, 2 n_en)`` and the trial state; ``moving``
+        is :meth:`_moving`, ``modulus`` as in :meth:`_wave_speed`."""
         stress_volume = weighted_stress(P, self._volumes_t, out=self._stress_buffer)  # (2, 2, q, e)
         rate, power_bv, C = self._zero_rate, 0.0, None
         scales = state.wave_speed, state.element_length, state.wave_speed_age
-        if self.bulk_viscosity is not None and v_t is not None and v_t.any():
+        if moving:
             rate, power_bv, C, scales = self._bulk_viscous(
-                stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping)
+                stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping, modulus)
         fe = nodal_forces(stress_volume, self._gradients_t, out=self._force_buffer)
         energy_hg = power_hg = 0.0
         if self.hourglass is not None and self.hourglass.active:
@@ -220,11 +212,20 @@ class Body:
 
     def internal_force(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState
                        ) -> tuple[np.ndarray, BodyState]:
-        """``f_int (n_points, 2)`` in N and the trial state; ``u``, ``v`` are ``(n_points, 2)``."""
+        """``f_int (n_points, 2)`` in N and the trial state; ``u``, ``v`` are ``(n_points, 2)``.
+
+        A call that refreshes the bulk viscosity's wave speeds asks the material for the stress
+        and the dilatational modulus together (:meth:`~seatfem.materials.Material.stress_and_modulus`:
+        one kinematics and one principal response for both)."""
         u_t, F, F2, J = self._kinematics(u)
         v_t = None if v is None else gather(v, self._gather_index, self.dtype)
-        P, mat_state = self.material.first_piola_kirchhoff(F, state.material, dt)
-        fe, _, trial = self._forces(u_t, v_t, F, F2, J, P, mat_state, state)
+        moving, modulus = self._moving(v_t), None
+        if moving and self.bulk_viscosity.scales_due(state.wave_speed, state.wave_speed_age):
+            P, mat_state, modulus = self.material.stress_and_modulus(F, state.material, dt)
+        else:
+            P, mat_state = self.material.first_piola_kirchhoff(F, state.material, dt)
+        fe, _, trial = self._forces(u_t, v_t, F, F2, J, P, mat_state, state, moving=moving,
+                                    modulus=modulus)
         return self.scatter.vector(fe), trial
 
     def tangent(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState):
@@ -240,7 +241,8 @@ class Body:
         u_t, F, F2, J = self._kinematics(u)
         v_t = None if v is None else gather(v, self._gather_index, self.dtype)
         P, A, mat_state = self.material.stress_and_tangent(F, state.material, dt)
-        fe, Ce, trial = self._forces(u_t, v_t, F, F2, J, P, mat_state, state, with_damping=True)
+        fe, Ce, trial = self._forces(u_t, v_t, F, F2, J, P, mat_state, state, with_damping=True,
+                                     moving=self._moving(v_t))
         if self._operator is None:            # B and Bᵀ with (q, m) merged: (n_el, 4 n_qp, 2 n_en)
             B = gradient_operator(self.gradients)
             self._operator = (B, np.ascontiguousarray(np.swapaxes(

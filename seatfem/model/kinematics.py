@@ -100,3 +100,18 @@ def check_orientation(J: np.ndarray, first_element: int, part: str, what: str = 
         e = int(bad[0])
         raise NumericalFailure(f"inverted element in part {part!r} ({what} = {J[e].min():.3g}; "
                                f"{bad.size} elements inverted)", element=first_element + e)
+
+
+def hrz_mass(element, reference: np.ndarray, density: float, thickness: float,
+             part: str = "") -> np.ndarray:
+    """HRZ lumped masses ``(n_el, n_en)`` in kg of cells ``reference (n_el, n_en, 2)``: the
+    diagonal of the consistent mass ``ρ ∫ N_a N_a dV`` (the element's mass rule), scaled per
+    element so that it sums to the element's mass ``ρ A_e t``; positive for quadratic
+    elements, where row sums are not."""
+    points, weights = element.mass_quadrature
+    N = element.shape_functions(points)                               # (n_qp, n_en)
+    geometry = reference_geometry(reference, element.shape_gradients(points), weights,
+                                  thickness, part=part)
+    diag = density * geometry.volumes @ (N * N)                       # (n_el, n_en)
+    total = density * geometry.volumes.sum(axis=1)                    # (n_el,)
+    return diag * (total / diag.sum(axis=1))[:, None]

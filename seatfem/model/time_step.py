@@ -78,6 +78,17 @@ def eigenvalue_time_steps(gradients: np.ndarray, volumes: np.ndarray, mass: np.n
     return 2.0 / np.sqrt(np.maximum(omega2, np.finfo(float).tiny))
 
 
+def element_lengths(formula: str, x_t: np.ndarray, area: np.ndarray) -> np.ndarray:
+    """Characteristic element length ``L_e = c_d Δt_e`` (n_el,) in m of cells ``x_t (2, n_en,
+    n_el)`` in the current configuration, by the element's ``time_step_formula`` ("quad4",
+    "tri3"; any other: ``√A / 2`` of the reference areas ``area (n_el,)``)."""
+    if formula == "quad4":
+        return quad_time_steps(x_t, 1.0)
+    if formula == "tri3":
+        return triangle_time_steps(x_t, 1.0)
+    return np.sqrt(area) / 2.0
+
+
 def viscous_reduction(xi: np.ndarray) -> np.ndarray:
     """``√(1 + ξ²) − ξ`` (≤ 1 for ξ ≥ 0), ``(...)``."""
     return np.sqrt(1.0 + xi * xi) - xi
