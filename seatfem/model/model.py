@@ -158,7 +158,7 @@ class Model:
     def _nodal_forces(self, q, qdot, dt, state, with_tangent: bool):
         u = self.dofs.nodal(q)
         v = self.dofs.nodal_velocity(q, qdot)
-        f = np.zeros_like(u)
+        f = None                 # the first body's forces (a fresh array) start the sum
         K = C = None
         body_states, contact_states = [], []
         for body, s in zip(self.bodies, state.bodies):
@@ -169,8 +169,13 @@ class Model:
                     C = Cb if C is None else C + Cb
             else:
                 fb, s = body.internal_force(u, v, dt, s)
-            f += fb
+            if f is None:
+                f = fb
+            else:
+                f += fb
             body_states.append(s)
+        if f is None:
+            f = np.zeros_like(u)
         x = self.points + u
         for contact, s in zip(self.contacts, state.contacts):
             if with_tangent:
