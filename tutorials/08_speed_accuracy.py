@@ -223,6 +223,17 @@ assert same        # the layout changes where the numbers live, never what they 
 # --tangent-block 0`). Again the numbers are bit-identical either way (`seatfem.materials.blocks`;
 # "block_change_ab" in the same JSON).
 #
+# Work that two calls share is a saving of the same bit-identical kind. The bulk viscosity needs
+# the current wave speed, $c_d = \sqrt{M/\rho}$ with the material's dilatational modulus $M$, and
+# a body evaluates it every tenth force call. Asked as its own call, $M$ repeats the stress
+# call's kinematics and principal stretches; `Material.stress_and_modulus` returns both from
+# one pass (at 5,012 points SAF 6060 with its Prony series: 732 µs, against 651 µs for the
+# stress and 425 µs for the modulus; the muscle 908 against 558 + 692), with the same numbers
+# to the last bit. Likewise the polynomial muscle never reads $\ln\lambda_1$, so its kinematics
+# no longer take that logarithm. With the nodal forces summed into the first body's array
+# instead of a zeroed one, the explicit increment at 10k elements took 0.94× as long, at 50k
+# 0.99× (`bench/explicit_ab.py`, three alternating rounds).
+#
 # A third choice trades a little accuracy, and is therefore an option, not a default: the number
 # type. `Body(..., dtype=np.float32)` runs the force path in single precision (tutorial 3,
 # section 6). On the throughput model an increment then took 0.6-0.8× as long at 10k elements
