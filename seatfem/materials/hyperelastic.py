@@ -76,8 +76,8 @@ class Hyperelastic(Material):
         """Principal response at the stretches of ``kin``; a stress alone needs θ₁₂ (plane strain)
         or no θ at all (eigen route)."""
         pairs = PAIRS if tangent else (PAIRS[:1] if kin.plane else ())
-        return self.principal_response(kin.lam, self._log_stretches(kin), kin.J, kin.log_J, pairs=pairs,
-                                       tangent=tangent)
+        return self.principal_response(kin.lam, self._log_stretches(kin), kin.J, kin.log_J,
+                                       pairs=pairs, tangent=tangent)
 
     def stress_wave_response(self, kin, full: bool = False) -> PrincipalResponse:
         """One response for a stress and its dilatational modulus: τ_a, the θ a stress needs
@@ -113,8 +113,8 @@ class Hyperelastic(Material):
     def wave_response(self, kin, full: bool = False) -> PrincipalResponse:
         """τ_a and (at least) the diagonal of ∂τ_a/∂e_b: all the dilatational modulus needs;
         ``full`` asks for every entry of ∂τ_a/∂e_b."""
-        return self.principal_response(kin.lam, self._log_stretches(kin), kin.J, kin.log_J, pairs=(),
-                                       tangent=True if full else "diagonal")
+        return self.principal_response(kin.lam, self._log_stretches(kin), kin.J, kin.log_J,
+                                       pairs=(), tangent=True if full else "diagonal")
 
     def _modulus_kernel(self, F, state, out=None):
         results = (dilatational_modulus(self.wave_response(kinematics(F))),)
