@@ -79,22 +79,13 @@ class Hyperelastic(Material):
         return self.principal_response(kin.lam, self._log_stretches(kin), kin.J, kin.log_J,
                                        pairs=pairs, tangent=tangent)
 
-    def stress_wave_response(self, kin, full: bool = False) -> PrincipalResponse:
-        """One response for a stress and its dilatational modulus: τ_a, the θ a stress needs
-        (θ₁₂ in plane strain) and (at least) the diagonal of ∂τ_a/∂e_b (every entry with
-        ``full``). Its τ and θ are those of :meth:`response`, its ∂τ those of
-        :meth:`wave_response`."""
-        return self.principal_response(kin.lam, self._log_stretches(kin), kin.J, kin.log_J,
-                                       pairs=PAIRS[:1] if kin.plane else (),
-                                       tangent=True if full else "diagonal")
-
     def _stress_kernel(self, F, state, dt, out=None):
         kin = kinematics(F)
         return stress_from_response(kin, self.response(kin), None if out is None else out[0]), None
 
     def _stress_modulus_kernel(self, F, state, dt, out=None):
         kin = kinematics(F)
-        r = self.stress_wave_response(kin)
+        r = self.wave_response(kin, with_stress=True)
         results = stress_from_response(kin, r), None, dilatational_modulus(r)
         return results if out is None else fill(out, results)
 
@@ -110,11 +101,15 @@ class Hyperelastic(Material):
     def stress_and_tangent(self, F, state=None, dt=0.0):
         return blockwise(self._tangent_kernel, F, None, dt, block=blocks.TANGENT_BLOCK)
 
-    def wave_response(self, kin, full: bool = False) -> PrincipalResponse:
+    def wave_response(self, kin, full: bool = False, with_stress: bool = False
+                      ) -> PrincipalResponse:
         """τ_a and (at least) the diagonal of ∂τ_a/∂e_b: all the dilatational modulus needs;
-        ``full`` asks for every entry of ∂τ_a/∂e_b."""
+        ``full`` asks for every entry of ∂τ_a/∂e_b, ``with_stress`` also for the θ a stress
+        needs (θ₁₂ in plane strain), so that one response serves a stress and its modulus
+        (its τ and θ are those of :meth:`response`)."""
+        pairs = PAIRS[:1] if with_stress and kin.plane else ()
         return self.principal_response(kin.lam, self._log_stretches(kin), kin.J, kin.log_J,
-                                       pairs=(), tangent=True if full else "diagonal")
+                                       pairs=pairs, tangent=True if full else "diagonal")
 
     def _modulus_kernel(self, F, state, out=None):
         results = (dilatational_modulus(self.wave_response(kinematics(F))),)

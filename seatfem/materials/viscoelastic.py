@@ -180,7 +180,7 @@ class Viscoelastic(Material):
             state = self.initial_state(np.shape(kin.J))
         factors = self.instantaneous_factors
         if with_modulus:                       # unequal factors need every ∂τ_a/∂e_b
-            response = self.base.stress_wave_response(kin, full=factors[0] != factors[1])
+            response = self.base.wave_response(kin, full=factors[0] != factors[1], with_stress=True)
         else:
             response = self.base.response(kin, tangent=tangent)
         r0 = response.scaled(*factors)

@@ -91,6 +91,7 @@ class Body:
         geometry = reference_geometry(self.reference, element.shape_gradients(rule[0]), rule[1],
                                       self.thickness, first_element=self.first_element, part=part)
         self.gradients, self.volumes = geometry.gradients, geometry.volumes
+        self._areas = self.volumes.sum(axis=1) / self.thickness          # reference A_e (n_el,)
         # component-major copies for the hot path (see element_kernels)
         self._gather_index = gather_index(np.ascontiguousarray(self.cells.T))  # (2, n_en, n_el)
         self._gradients_t, self._volumes_t, self._reference_t = (
@@ -157,7 +158,7 @@ class Body:
         if modulus is None:
             modulus = self.material.dilatational_modulus(F, mat_state)
         lengths = element_lengths(self.element.time_step_formula, self._reference_t + u_t,
-                                  self.volumes.sum(axis=1) / self.thickness)
+                                  self._areas)
         return np.sqrt(modulus.T / self.density), lengths, 0
 
     def _bulk_viscous(self, stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping,
