@@ -16,7 +16,9 @@ per element. Beside the wall time it reports the process CPU time of the same ru
 (median of repeats): material calls, the rest of the bodies, contact, the model's reduction to
 generalised dofs and its loads; the stable-step estimates and the integrator's own vector work
 are measured inside a run, by timing every call the integrator makes to the model and taking
-what is left. The rest of the bodies is split further: kinematics (gather, F, orientation
+what is left. A second breakdown times the same stages inside a running loop
+(:mod:`loop_breakdown`, keys ``loop_*``): there the caches are cold between stages, and small,
+Python-heavy parts such as the contact cost more than alone. The rest of the bodies is split further: kinematics (gather, F, orientation
 checks), bulk viscosity (the force with the velocity minus the force at rest), the scatter, and
 what remains (stress to nodal force, hourglass, state). A body evaluates the bulk viscosity's
 wave speed and element length only every ``wave_speed_interval`` calls, so its calls are timed
@@ -56,7 +58,8 @@ from seatfem.integrators.solution import initial_state  # noqa: E402
 from seatfem.model.element_kernels import component_major  # noqa: E402
 from seatfem.model.time_step import quad_time_steps  # noqa: E402
 from seatfem.verification.precision import muscle_on_cushion  # noqa: E402
-from timing import median_seconds
+from loop_breakdown import describe, loop_breakdown  # noqa: E402  (bench/ is on sys.path)
+from timing import median_seconds  # noqa: E402
 
 
 
@@ -221,6 +224,7 @@ def run(n_elements: int, increments: int, repeats: int, dtype=np.float64) -> dic
         shares.append({"integrator": ((t2 - t1) - sum(timed.seconds.values())) / n_inc,
                        "stable_step_estimate": timed.seconds["stable_time_step"] / n_inc})
     per_increment = float(np.median(samples))
+    loop = loop_breakdown(model, cd, settled, 2 * increments, dt)
     parts = breakdown(model, end, 3 * repeats)
     for key in shares[0]:
         parts[key] = float(np.median([share[key] for share in shares]))
@@ -244,6 +248,8 @@ def run(n_elements: int, increments: int, repeats: int, dtype=np.float64) -> dic
                "settle_time_s": settled.time - start.time, "stable_step_s": dt / 0.9,
                "bulk_viscosity_scale_drift": drift}
     figures.update({f"{k}_us_per_element": 1e6 * t / n_el for k, t in parts.items()})
+    figures.update({f"loop_{k}_us_per_element": 1e6 * t / n_el for k, t in loop.items()})
+    figures["loop"] = loop
     return figures
 
 
@@ -277,6 +283,7 @@ def main() -> None:
               f"{r['stable_step_estimate_us_per_element']:.3f}, integrator "
               f"{r['integrator_us_per_element']:.3f} µs/element; bulk-viscosity scales drifted "
               f"{r['bulk_viscosity_scale_drift']:.1e} (relative, at their oldest)")
+        print(f"{'':17s}" + describe(r.pop("loop"), 1e6 / r["n_elements"], "µs/element"))
     n = np.array([r["n_elements"] for r in rows], dtype=float)
     t = np.array([r["s_per_increment"] for r in rows])
     exponent = float(np.polyfit(np.log(n), np.log(t), 1)[0]) if len(rows) > 1 else float("nan")

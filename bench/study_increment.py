@@ -33,6 +33,7 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 from explicit_throughput import TimedSystem, breakdown  # noqa: E402  (bench/ is on sys.path)
+from loop_breakdown import describe, loop_breakdown  # noqa: E402
 from seatfem.integrators.central_difference import CentralDifference  # noqa: E402
 from seatfem.scene import PaperScene  # noqa: E402
 from seatfem.study.seat_model import build_seat_model  # noqa: E402
@@ -66,6 +67,7 @@ def run(cushion: str, mesh_size: float, frequency_hz: float, increments: int,
         integrator_share.append(((t2 - t1) - sum(timed.seconds.values()))
                                 / (end.increment - start.increment))
     n_el = sum(b.n_elements for b in model.bodies)
+    loop = loop_breakdown(model, cd, start, increments, dt)
     parts = breakdown(model, end, 3 * repeats)
     parts["integrator"] = float(np.median(integrator_share))
     per_increment = float(np.median(samples))
@@ -75,6 +77,8 @@ def run(cushion: str, mesh_size: float, frequency_hz: float, increments: int,
            "ms_per_increment_runs": [1e3 * s for s in samples],
            "us_per_element_cycle": 1e6 * per_increment / n_el}
     row.update({f"{key}_ms": 1e3 * value for key, value in parts.items()})
+    row.update({f"loop_{key}_ms": 1e3 * value for key, value in loop.items()})
+    row["loop"] = loop
     return row
 
 
@@ -97,6 +101,7 @@ def main() -> None:
               f"{r['body_other_ms']:.3f}), contact {r['contact_ms']:.3f}, dof maps "
               f"{r['model_reduction_ms']:.3f}, loads/BCs {r['loads_and_bcs_ms']:.3f}, integrator "
               f"{r['integrator_ms']:.3f} ms")
+        print("    " + describe(r.pop("loop"), 1e3, "ms"))
     print(json.dumps({"rows": rows, "load_average_1min": os.getloadavg()[0]}))
 
 
