@@ -15,7 +15,7 @@ is the cost of an increment. The breakdown then times each part alone at the sta
 bulk viscosity, scatter, hourglass), the contact, the model's dof maps, the loads and
 conditions; what is left of a run's time is the integrator's own vector work. A second line
 gives the same stages timed inside a running loop (:mod:`loop_breakdown`, keys ``loop_*``),
-where the contact is a fifth of an increment on both meshes.
+where the contact is a fifth (12 mm) to a quarter (30 mm) of an increment.
 
 Run: ``taskset -c 1 python bench/study_increment.py [--meshes 0.03,0.012] [--cushion
 elastic15000] [--increments 400] [--repeats 5]``. The last line printed is one JSON object.
