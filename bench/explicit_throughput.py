@@ -18,8 +18,9 @@ generalised dofs and its loads; the stable-step estimates and the integrator's o
 are measured inside a run, by timing every call the integrator makes to the model and taking
 what is left. A second breakdown times the same stages inside a running loop
 (:mod:`loop_breakdown`, keys ``loop_*``): there the caches are cold between stages, and small,
-Python-heavy parts such as the contact cost more than alone. The rest of the bodies is split further: kinematics (gather, F, orientation
-checks), bulk viscosity (the force with the velocity minus the force at rest), the scatter, and
+Python-heavy parts such as the contact cost more than alone. The rest of the bodies is split
+further: kinematics (gather, F, orientation checks), bulk viscosity (the force with the velocity
+minus the force at rest), the scatter, and
 what remains (stress to nodal force, hourglass, state). A body evaluates the bulk viscosity's
 wave speed and element length only every ``wave_speed_interval`` calls, so its calls are timed
 both ways and averaged with those weights; the bench also reports how far the kept values have
@@ -249,7 +250,6 @@ def run(n_elements: int, increments: int, repeats: int, dtype=np.float64) -> dic
                "bulk_viscosity_scale_drift": drift}
     figures.update({f"{k}_us_per_element": 1e6 * t / n_el for k, t in parts.items()})
     figures.update({f"loop_{k}_us_per_element": 1e6 * t / n_el for k, t in loop.items()})
-    figures["loop"] = loop
     return figures
 
 
@@ -283,7 +283,7 @@ def main() -> None:
               f"{r['stable_step_estimate_us_per_element']:.3f}, integrator "
               f"{r['integrator_us_per_element']:.3f} µs/element; bulk-viscosity scales drifted "
               f"{r['bulk_viscosity_scale_drift']:.1e} (relative, at their oldest)")
-        print(f"{'':17s}" + describe(r.pop("loop"), 1e6 / r["n_elements"], "µs/element"))
+        print(f"{'':17s}" + describe(r, "loop_{}_us_per_element", "µs/element"))
     n = np.array([r["n_elements"] for r in rows], dtype=float)
     t = np.array([r["s_per_increment"] for r in rows])
     exponent = float(np.polyfit(np.log(n), np.log(t), 1)[0]) if len(rows) > 1 else float("nan")

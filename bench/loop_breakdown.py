@@ -97,11 +97,15 @@ def loop_breakdown(model, integrator, state, increments: int, dt: float) -> dict
     return parts
 
 
-def describe(parts: dict[str, float], scale: float, unit: str) -> str:
-    """One line of :func:`loop_breakdown`'s ``parts`` (s), each times ``scale``, in ``unit``."""
-    v = {key: scale * value for key, value in parts.items()}
+def describe(values, key: str = "{}", unit: str = "s") -> str:
+    """One line of the stages of :func:`loop_breakdown`, read from ``values[key.format(stage)]``
+    (its own result, or a bench's row of scaled ``loop_*`` entries) and labelled ``unit``."""
+    v = {stage: values[key.format(stage)] for stage in (
+        "bodies", "body_kinematics", "body_material", "body_forces", "body_bulk_viscosity",
+        "body_scatter", "body_other", "rest", "increment")}
+    contact = values.get(key.format("contact"), 0.0)
     return (f"in the loop: bodies {v['bodies']:.3f} (kinematics {v['body_kinematics']:.3f}, "
             f"material {v['body_material']:.3f}, stress to forces {v['body_forces']:.3f} of which "
             f"bulk viscosity {v['body_bulk_viscosity']:.3f}, scatter {v['body_scatter']:.3f}, "
-            f"other {v['body_other']:.3f}), contact {v.get('contact', 0.0):.3f}, rest "
+            f"other {v['body_other']:.3f}), contact {contact:.3f}, rest "
             f"{v['rest']:.3f} {unit} (of {v['increment']:.3f})")

@@ -80,7 +80,6 @@ def run(cushion: str, mesh_size: float, frequency_hz: float, increments: int,
            "us_per_element_cycle": 1e6 * per_increment / n_el}
     row.update({f"{key}_ms": 1e3 * value for key, value in parts.items()})
     row.update({f"loop_{key}_ms": 1e3 * value for key, value in loop.items()})
-    row["loop"] = loop
     return row
 
 
@@ -103,7 +102,7 @@ def main() -> None:
               f"{r['body_other_ms']:.3f}), contact {r['contact_ms']:.3f}, dof maps "
               f"{r['model_reduction_ms']:.3f}, loads/BCs {r['loads_and_bcs_ms']:.3f}, integrator "
               f"{r['integrator_ms']:.3f} ms")
-        print("    " + describe(r.pop("loop"), 1e3, "ms"))
+        print("    " + describe(r, "loop_{}_ms", "ms"))
     print(json.dumps({"rows": rows, "load_average_1min": os.getloadavg()[0]}))
 
 
