@@ -98,6 +98,17 @@ def test_inverted_element_during_a_run_raises_numerical_failure():
     assert info.value.element == 0
 
 
+
+def test_nan_displacement_stops_at_the_element_that_has_it():
+    mesh = rectangle(1.0, 1.0, 2, 1)
+    body = Body(mesh, "block", Quad4R(), saf6060_foam())
+    u = np.zeros((mesh.n_points, 2))
+    only_in_second = int(np.setdiff1d(body.cells[1], body.cells[0])[0])
+    u[only_in_second, 0] = np.nan
+    with pytest.raises(NumericalFailure) as info:
+        body.internal_force(u, None, 0.0, body.initial_state())
+    assert info.value.element == 1
+
 def test_element_that_does_not_fit_the_cells():
     mesh = rectangle(1.0, 1.0, 2, 1, cell_type="tri3")
     with pytest.raises(InputError, match="Quad4R does not fit cell_type = 'tri3'"):

@@ -106,3 +106,20 @@ def test_an_evaluating_call_asks_the_material_for_stress_and_modulus_at_once(mon
     calls.clear()
     body.internal_force(squeezed(mesh, 0.1), None, 1e-5, state)
     assert calls == ["first_piola_kirchhoff"]
+
+
+def test_bulk_viscosity_acts_when_any_node_moves_and_not_at_rest():
+    """The moving test looks at the first gathered velocity first: a body whose first value is
+    zero but another node moves still gets its bulk-viscous pressure; zero velocity gets none."""
+    mesh, body, _ = setup(1)
+    u = squeezed(mesh, 0.05)
+    first_node = int(body.cells[0, 0])
+    for node, expect_moving in ((first_node, True), (int(body.cells[-1, 2]), True), (None, False)):
+        v = np.zeros((mesh.n_points, 2))
+        if node is not None:
+            v[node] = (0.1, -0.5)
+        v_t = v.reshape(-1)[body._gather_index]
+        assert (v_t.flat[0] != 0.0) == (node == first_node)
+        _, trial = body.internal_force(u, v, 1e-5, body.initial_state())
+        assert (trial.bulk_viscosity_power > 0.0) == expect_moving
+        assert bool(np.any(trial.volumetric_rate != 0.0)) == expect_moving

@@ -74,7 +74,7 @@ def return_mapping(normal_force: np.ndarray, xi: np.ndarray, stick_xi: np.ndarra
     limit = friction * normal_force
     magnitude = np.abs(trial)
     slipping = magnitude >= limit          # so that μ = 0 is frictionless from the start
-    if slipping.any():
+    if np.count_nonzero(slipping):
         force = np.where(slipping, np.sign(trial) * limit, trial)
         slip_increment = np.where(slipping, (magnitude - limit) / k_tangent, 0.0)
     else:                                  # all stick: the trial force stands

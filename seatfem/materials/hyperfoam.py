@@ -93,7 +93,7 @@ class Hyperfoam(Hyperelastic):
         numerator = _total([(c * p[b]) * np.expm1(al * safe)
                             for c, p, al in zip(self._alpha_coef, powers, self._alphas)])
         theta = np.divide(numerator, denominator)
-        if zero.any():
+        if np.count_nonzero(zero):
             limit = _total([(0.5 * c * al) * p[b] for c, p, al in zip(self._alpha_coef, powers, self._alphas)])
             theta = np.where(zero, limit / squared, theta)
         return theta

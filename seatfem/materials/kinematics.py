@@ -43,7 +43,9 @@ def is_plane_strain(F: np.ndarray) -> bool:
     F : (..., 3, 3) array
     """
     flat = F.reshape(F.shape[:-2] + (9,))      # F_xz = [2], (F_yz, F_zx, F_zy) = [5:8], F_zz = [8]
-    return not (flat[..., 5:8].any() or flat[..., 2].any()) and bool((flat[..., 8] == 1.0).all())
+    # (np.count_nonzero: one C call; .any() and .all() cost several times as much on small arrays)
+    return not (np.count_nonzero(flat[..., 5:8]) or np.count_nonzero(flat[..., 2])) and \
+        np.count_nonzero(flat[..., 8] == 1.0) == flat[..., 8].size
 
 
 def check_jacobian(J: np.ndarray) -> None:
@@ -78,7 +80,7 @@ def expm1_over(d: np.ndarray, p: float) -> np.ndarray:
     safe = np.add(d, zero)                           # 1 where d = 0, so nothing divides by 0
     out = np.expm1(np.multiply(p, safe))
     out /= safe
-    return np.where(zero, p, out) if zero.any() else out
+    return np.where(zero, p, out) if np.count_nonzero(zero) else out
 
 
 def _contiguous(x: np.ndarray) -> np.ndarray:

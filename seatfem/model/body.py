@@ -139,14 +139,17 @@ class Body:
             check_orientation(J.T, self.first_element, self.part)
         else:       # a quad's det J is linear in ξ and η: positive corners make it positive inside
             corner = corner_areas(self._reference_t + u_t)
-            if not (corner > 0.0).all():                             # name what failed
+            if not corner.min() > 0.0:                  # (NaN too) name what failed
                 check_orientation(J.T, self.first_element, self.part)
                 check_orientation(corner.T, self.first_element, self.part, "corner area")
         return u_t, element_major(F2, out=self._F_buffer), F2, J
 
     def _moving(self, v_t: np.ndarray | None) -> bool:
-        """Whether the bulk viscosity acts: it is on and some node of the body moves."""
-        return self.bulk_viscosity is not None and v_t is not None and bool(v_t.any())
+        """Whether the bulk viscosity acts: it is on and some node of the body moves (a moving
+        body's first value is almost always nonzero, which answers without a pass over v)."""
+        if self.bulk_viscosity is None or v_t is None:
+            return False
+        return bool(v_t.flat[0]) or bool(v_t.any())
 
     def _wave_speed(self, u_t, F, mat_state, state: BodyState, modulus=None
                     ) -> tuple[np.ndarray, np.ndarray, int]:
@@ -181,8 +184,11 @@ class Body:
         if with_damping:
             slope = bv.pressure_slope(rate, self.density, wave, length) * (J * self._volumes_t)
             C = damping_matrices(self.gradients, F2, J, slope.T)
-        mean_rate = np.add.reduce(rate, axis=0)                          # mean over the points
-        mean_rate /= rate.shape[0]
+        if rate.shape[0] == 1:                                           # one point: itself
+            mean_rate = rate[0]
+        else:
+            mean_rate = np.add.reduce(rate, axis=0)                      # mean over the points
+            mean_rate /= rate.shape[0]
         return mean_rate, power, C, (wave, length, age)
 
     def _forces(self, u_t, v_t, F, F2, J, P, mat_state, state, with_damping=False,
