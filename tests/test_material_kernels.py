@@ -9,6 +9,7 @@ from seatfem.materials import (NeoHookean, SaintVenantKirchhoff, Viscoelastic, e
                                muscle, muscle_polynomial, saf6060, saf6060_foam)
 from seatfem.materials.hyperelastic import kinematics
 from seatfem.materials.kinematics import PlaneStrainKinematics, expm1_over
+from seatfem.materials.pull_back import plane_pull_back
 
 
 def test_hyperfoam_divided_difference_equals_its_definition_and_limit():
@@ -106,3 +107,49 @@ def test_a_polynomial_stress_takes_no_logarithm_of_the_stretches():
     assert "log_lam" in vars(kin)
     e1 = kin.log_lam[0]
     assert np.array_equal(e1, np.log(kin.lam[0]))
+
+
+def _plane_F(n, seed, scale=0.1):
+    rng = np.random.default_rng(seed)
+    F = np.zeros((n, 1, 3, 3))
+    F[..., :2, :2] = np.eye(2) + scale * rng.standard_normal((n, 1, 2, 2))
+    F[..., 2, 2] = 1.0
+    return F
+
+
+@pytest.mark.parametrize("make", [saf6060, muscle, lambda: Viscoelastic(saf6060_foam(), g=[0.3, 0.2],
+                                                                        tau=[0.01, 0.1], k=[0.1, 0.05])])
+def test_plane_prony_update_runs_on_the_plane_components_and_equals_the_full_one(make):
+    """The plane-strain Prony update (first PLANE_COMPONENTS of each tensor) gives bit for bit
+    what the update of all six gives; the out-of-plane shears stay exactly 0."""
+    material = make()
+    state = None
+    for step, F in enumerate((_plane_F(40, 2), _plane_F(40, 3), _plane_F(40, 4))):
+        kin = kinematics(F)
+        r0 = material.base.response(kin).scaled(*material.instantaneous_factors)
+        S0, S_vol = plane_pull_back(kin, r0, not material._merged)
+        state = material.initial_state(np.shape(kin.J)) if state is None else state
+        plane = material._arms(S0, S_vol, state, 1e-3, plane=True)
+        full = material._arms(S0, S_vol, state, 1e-3, plane=False)
+        assert plane[1].shape[-1] == 4 and full[1].shape[-1] == 6
+        assert np.array_equal(plane[1], full[1][..., :4]) and not np.any(full[1][..., 4:])
+        for a, b in zip(plane[0], full[0]):
+            assert np.array_equal(a, b) and not np.any(a[..., 4:])
+        _, state = material.first_piola_kirchhoff(F, state, 1e-3)
+
+
+def test_an_out_of_plane_history_is_carried_through_a_plane_increment():
+    """A history with out-of-plane shear (from a general F) relaxes through a later plane-strain
+    increment as the full update says (the plane update applies only to in-plane histories)."""
+    material = saf6060()
+    F3 = _plane_F(10, 5)
+    F3[..., 0, 2] = 0.2                                   # an out-of-plane shear: general route
+    _, state = material.first_piola_kirchhoff(F3, None, 1e-3)
+    assert np.count_nonzero(state.arms[0][..., 4:]) and not material._in_plane(state)
+    F = _plane_F(10, 6)
+    _, after = material.first_piola_kirchhoff(F, state, 1e-3)
+    a, gamma = material._arm_factors(1e-3)
+    for i, arm in enumerate(after.arms):                  # Q_i ← a_i Q_i + γ_i g_i (0 − S0_old)
+        expected = a[i] * state.arms[i][..., 4:] - gamma[i] * material._g[i] * state.instantaneous[..., 4:]
+        assert np.allclose(arm[..., 4:], expected, rtol=1e-12, atol=0.0)
+        assert np.count_nonzero(arm[..., 4:])

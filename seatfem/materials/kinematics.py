@@ -55,7 +55,7 @@ def check_jacobian(J: np.ndarray) -> None:
     ----------
     J : (...) array of det F
     """
-    if not (J > 0.0).all():
+    if J.size and not J.min() > 0.0:                   # (a NaN makes the minimum NaN)
         index = tuple(int(i) for i in np.argwhere(~(J > 0.0))[0])
         raise inverted_point(float(J[index]), index)
 
@@ -88,13 +88,6 @@ def _contiguous(x: np.ndarray) -> np.ndarray:
     return x if x.flags.c_contiguous else x.copy()
 
 
-def _norm(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """``√(x² + y²)`` in three whole-array operations (``np.hypot`` is several times slower)."""
-    out = np.multiply(x, x, out=np.empty(np.shape(x), dtype=np.result_type(x)))
-    out += y * y
-    return np.sqrt(out, out=out)
-
-
 class PlaneStrainKinematics:
     """Closed-form principal quantities of plane-strain F (see the module docstring).
 
@@ -121,14 +114,20 @@ class PlaneStrainKinematics:
         flat = F.reshape(F.shape[:-2] + (9,))
         a, b, c, d = (_contiguous(flat[..., k]) for k in (0, 1, 3, 4))
         self.a, self.b, self.c, self.d = a, b, c, d
-        # every line is a few whole-array operations: the stress call's hot path
-        E, H, K, G = (np.empty(F.shape[:-2], dtype=F.dtype) for _ in range(4))   # arrays even for one F
-        for x, (first, op, second) in zip((E, H, K, G), ((a, np.add, d), (c, np.subtract, b),
-                                                         (a, np.subtract, d), (c, np.add, b))):
-            op(first, second, out=x)
-            x *= 0.5
-        self.E, self.H, self.K, self.G = E, H, K, G
-        self.Q, self.R = _norm(E, H), _norm(K, G)
+        # every line is one or two whole-array operations: the stress call's hot path. The four
+        # building blocks are the rows (E, K, H, G) of one array, so that Q and R come from
+        # one squaring, one sum of its halves and one square root
+        EKHG = np.empty((4,) + F.shape[:-2], dtype=F.dtype)          # arrays even for one F
+        np.add(a, d, out=EKHG[0, ...])
+        np.subtract(a, d, out=EKHG[1, ...])
+        np.subtract(c, b, out=EKHG[2, ...])
+        np.add(c, b, out=EKHG[3, ...])
+        EKHG *= 0.5
+        self.E, self.K, self.H, self.G = (EKHG[k, ...] for k in range(4))   # 0-d for one F
+        squares = np.multiply(EKHG, EKHG)
+        QR = np.add(squares[:2], squares[2:])                          # (E² + H², K² + G²)
+        np.sqrt(QR, out=QR)
+        self.Q, self.R = QR[0, ...], QR[1, ...]
         J = np.multiply(a, d)
         J -= b * c
         self.J = J

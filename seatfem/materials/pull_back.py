@@ -2,7 +2,10 @@
 
 The Prony series of :mod:`~seatfem.materials.viscoelastic` runs on the second Piola–Kirchhoff
 stress ``S = F⁻¹ P`` (immune to rigid rotations) and returns ``P = F S``. Symmetric tensors are
-kept in Voigt order ``(xx, yy, zz, yz, xz, xy)``, shape ``(..., 6)``. Plane strain has closed
+kept as six components in the order ``(xx, yy, zz, xy, yz, xz)``, shape ``(..., 6)``: the
+in-plane shear before the out-of-plane ones, so that the components plane strain can make
+nonzero are the first :data:`PLANE_COMPONENTS` (one contiguous block in the component-major
+layout of :mod:`.blocks`, which the Prony update then runs on alone). Plane strain has closed
 forms (see :mod:`~seatfem.materials.principal` for ``D_P`` and the rotation block); general F
 goes through ``numpy.linalg.inv``. The plane-strain kernels are the stress call's hot path:
 they work in place and write straight into the columns of their outputs.
@@ -15,12 +18,14 @@ import numpy as np
 from seatfem.materials.blocks import component_major_zeros
 from seatfem.materials.principal import PrincipalResponse
 
-#: Voigt order of the symmetric tensors kept in the state
-VOIGT = ((0, 0), (1, 1), (2, 2), (1, 2), (0, 2), (0, 1))
+#: order of the six components of the symmetric tensors kept in the state
+VOIGT = ((0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2))
+#: how many of them plane strain can make nonzero (xx, yy, zz, xy; yz = xz = 0)
+PLANE_COMPONENTS = 4
 
 
 def to_voigt(S: np.ndarray) -> np.ndarray:
-    """Symmetric (..., 3, 3) → (..., 6) in the order xx, yy, zz, yz, xz, xy."""
+    """Symmetric (..., 3, 3) → (..., 6) in the order xx, yy, zz, xy, yz, xz."""
     return np.stack([S[..., i, j] for i, j in VOIGT], axis=-1)
 
 
@@ -38,6 +43,16 @@ def _zeros(points, components, out, dtype):
     if out is None:
         return component_major_zeros(points, components, dtype)
     out.fill(0.0)
+    return out
+
+
+def plane_voigt(points, out, dtype) -> np.ndarray:
+    """A component-major ``points + (6,)`` array (or ``out``) for a plane-strain result: its
+    out-of-plane shears (yz, xz) zero, its first :data:`PLANE_COMPONENTS` left for the caller
+    to write."""
+    if out is None:
+        out = component_major_zeros(points, (6,), dtype, zero=False)
+    out[..., PLANE_COMPONENTS:] = 0.0
     return out
 
 
@@ -64,21 +79,21 @@ def plane_pull_back(kin, r: PrincipalResponse, split: bool, out=(None, None)):
     w /= J
     cross = np.multiply(a, b)
     cross += c * d
-    S0 = _zeros(np.shape(J), (6,), out[0], J.dtype)
+    S0 = plane_voigt(np.shape(J), out[0], J.dtype)
     _combine(DP, w, d, E, b, H, np.subtract, S0[..., 0])    # D_P + w (d E − b H)
     _combine(DP, w, a, E, c, H, np.add, S0[..., 1])         # D_P + w (a E + c H)
     S0[..., 2] = tau3
-    np.multiply(cross, w, out=S0[..., 5])
-    S0[..., 5] *= -0.5
+    np.multiply(cross, w, out=S0[..., 3])
+    S0[..., 3] *= -0.5
     if not split:
         return S0, None
     mean = (tau1 + tau2 + tau3) * (1.0 / 3.0)
     m = mean / (J * J)
-    S_vol = _zeros(np.shape(J), (6,), out[1], J.dtype)
+    S_vol = plane_voigt(np.shape(J), out[1], J.dtype)
     S_vol[..., 0] = m * (d * d + b * b)
     S_vol[..., 1] = m * (a * a + c * c)
     S_vol[..., 2] = mean
-    S_vol[..., 5] = -m * cross
+    S_vol[..., 3] = -m * cross
     return S0, S_vol
 
 
@@ -101,15 +116,16 @@ def general_pull_back(kin, P: np.ndarray, r: PrincipalResponse, split: bool):
 
 
 def push_forward(kin, S: np.ndarray, out=None) -> np.ndarray:
-    """``P = F S`` for S in Voigt order (..., 6); closed form for plane strain. Returns (..., 3, 3)
-    (written into ``out`` if given)."""
+    """``P = F S`` for S in the order of :data:`VOIGT`, (..., 6); closed form for plane strain,
+    where only the first :data:`PLANE_COMPONENTS` of S are read (S may have only those).
+    Returns (..., 3, 3) (written into ``out`` if given)."""
     if not kin.plane:
         P = kin.F @ from_voigt(S)
         if out is not None:
             out[...] = P
         return P if out is None else out
     a, b, c, d = kin.a, kin.b, kin.c, kin.d
-    xx, yy, zz, xy = S[..., 0], S[..., 1], S[..., 2], S[..., 5]
+    xx, yy, zz, xy = S[..., 0], S[..., 1], S[..., 2], S[..., 3]
     P = _zeros(np.shape(kin.J), (3, 3), out, kin.J.dtype)
     for (i, j), (f1, s1, f2, s2) in zip(((0, 0), (0, 1), (1, 0), (1, 1)),
                                          ((a, xx, b, xy), (a, xy, b, yy), (c, xx, d, xy), (c, xy, d, yy))):

@@ -33,13 +33,14 @@ from seatfem.materials.base import Material
 from seatfem.materials.blocks import blockwise, component_major_zeros, fill
 from seatfem.materials.hyperelastic import Hyperelastic, kinematics, stress_from_response, tangent_from_response
 from seatfem.materials.principal import dilatational_modulus
-from seatfem.materials.pull_back import (from_voigt, general_pull_back, plane_pull_back,
-                                         push_forward)
+from seatfem.materials.pull_back import (PLANE_COMPONENTS, from_voigt, general_pull_back,
+                                         plane_pull_back, push_forward)
 
 
 @dataclass(frozen=True)
 class ViscoelasticState:
-    """History of a Prony material point; symmetric tensors in Voigt order (xx, yy, zz, yz, xz, xy).
+    """History of a Prony material point; symmetric tensors as six components in the order
+    (xx, yy, zz, xy, yz, xz) of :data:`~seatfem.materials.pull_back.VOIGT`.
 
     Attributes
     ----------
@@ -145,31 +146,47 @@ class Viscoelastic(Material):
         self._last_factors = (dt, factors)
         return factors
 
-    def _arms(self, S0, S_vol, state, dt, with_history=False, out=None):
-        """New arm stresses (into the arrays of ``out`` if given) and the total S (Voigt); with
+    def _in_plane(self, state) -> bool:
+        """Whether the history has no out-of-plane shear (yz, xz): then a plane-strain
+        increment keeps it so, and the update runs on the first PLANE_COMPONENTS alone."""
+        tails = [state.instantaneous, *state.arms] + ([] if self._merged else [state.volumetric])
+        return not any(np.count_nonzero(x[..., PLANE_COMPONENTS:]) for x in tails)
+
+    def _arms(self, S0, S_vol, state, dt, with_history=False, out=None, plane=False):
+        """New arm stresses (into the arrays of ``out`` if given) and the total S; with
         ``with_history`` also the part ``S_H = Σ_i (a_i Q_i − γ_i drive_i^old)`` that the current F
-        does not change."""
+        does not change.
+
+        ``plane`` (plane-strain S0 and S_vol, whose yz and xz are zero) with an in-plane history
+        updates only the first PLANE_COMPONENTS (the arms' others stay 0, and S has only those).
+        """
         a, gamma = self._arm_factors(dt)
+        n = PLANE_COMPONENTS if plane and self._in_plane(state) else 6
         arms = []
-        change = S0 - state.instantaneous
-        S = (1.0 - self._sum_g) * S0
+        S0n, instantaneous = S0[..., :n], state.instantaneous[..., :n]
+        change = S0n - instantaneous
+        S = (1.0 - self._sum_g) * S0n
         if not self._merged:
-            change_vol = S_vol - state.volumetric
-            S += (self._sum_g - self._sum_k) * S_vol
+            volumetric = state.volumetric[..., :n]
+            change_vol = S_vol[..., :n] - volumetric
+            S += (self._sum_g - self._sum_k) * S_vol[..., :n]
         history = np.zeros(S0.shape, dtype=S0.dtype) if with_history else None
         for i, (g, k) in enumerate(zip(self._g, self._k)):
-            old = state.arms[i]
-            new = np.multiply(old, a[i], out=None if out is None else out[i])
+            arm = np.empty_like(S0) if out is None else out[i]      # S0's component-major layout
+            if n < 6:
+                arm[..., n:] = 0.0
+            new = np.multiply(state.arms[i][..., :n], a[i], out=arm[..., :n])
             if with_history:
-                history += new
-                history -= (gamma[i] * g) * state.instantaneous
+                part = history[..., :n]
+                part += new
+                part -= (gamma[i] * g) * instantaneous
                 if not self._merged:
-                    history -= (gamma[i] * (k - g)) * state.volumetric
+                    part -= (gamma[i] * (k - g)) * volumetric
             new += (gamma[i] * g) * change
             if not self._merged:
                 new += (gamma[i] * (k - g)) * change_vol
             S += new
-            arms.append(new)
+            arms.append(arm)
         return tuple(arms), S, history, gamma
 
     def _kernel(self, F, state, dt, tangent, with_modulus=False, out=None):
@@ -195,7 +212,8 @@ class Viscoelastic(Material):
                 if S_vol is not None:
                     out_state.volumetric[...] = S_vol
         arms, S, history, gamma = self._arms(S0, S_vol, state, dt, with_history=tangent,
-                                             out=None if out is None else out_state.arms)
+                                             out=None if out is None else out_state.arms,
+                                             plane=kin.plane)
         P = push_forward(kin, S, out_P)
         new_state = ViscoelasticState(S0, S_vol, arms)
         if with_modulus:

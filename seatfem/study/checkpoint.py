@@ -22,8 +22,9 @@ from seatfem.errors import InputError
 from seatfem.study.outputs import atomic_write_bytes
 
 CHECKPOINT_NAME = "checkpoint.pkl"
-#: Bumped when the layout of :class:`Checkpoint` changes; older files are refused.
-FORMAT_VERSION = 2
+#: Bumped when the layout of :class:`Checkpoint` (or of the states it holds) changes; older files
+#: are refused. 3: the Prony history's tensors in the order (xx, yy, zz, xy, yz, xz).
+FORMAT_VERSION = 3
 
 
 @dataclass
