@@ -7,6 +7,7 @@ import pytest
 
 from seatfem.materials import (NeoHookean, SaintVenantKirchhoff, Viscoelastic, elastic15000,
                                muscle, muscle_polynomial, saf6060, saf6060_foam)
+from seatfem.materials.blocks import state_as
 from seatfem.materials.hyperelastic import kinematics
 from seatfem.materials.kinematics import PlaneStrainKinematics, expm1_over
 from seatfem.materials.pull_back import plane_pull_back
@@ -153,3 +154,20 @@ def test_an_out_of_plane_history_is_carried_through_a_plane_increment():
         expected = a[i] * state.arms[i][..., 4:] - gamma[i] * material._g[i] * state.instantaneous[..., 4:]
         assert np.allclose(arm[..., 4:], expected, rtol=1e-12, atol=0.0)
         assert np.count_nonzero(arm[..., 4:])
+
+
+def test_in_plane_flag_follows_the_history():
+    """``in_plane`` vouches for zero yz, xz: set by plane-strain increments of an in-plane history,
+    cleared by a general F and by anything that maps the arrays (state_as, blocks)."""
+    material = saf6060()
+    state = material.initial_state((10, 1))
+    assert state.in_plane
+    _, state = material.first_piola_kirchhoff(_plane_F(10, 7), state, 1e-3)
+    assert state.in_plane
+    assert not state_as(state, np.float32).in_plane
+    F3 = _plane_F(10, 8)
+    F3[..., 1, 2] = 0.1
+    _, state = material.first_piola_kirchhoff(F3, state, 1e-3)
+    assert not state.in_plane
+    _, state = material.first_piola_kirchhoff(_plane_F(10, 9), state, 1e-3)
+    assert not state.in_plane and np.count_nonzero(state.arms[0][..., 4:])

@@ -76,6 +76,8 @@ def _output_like_block(result: np.ndarray, n: int) -> np.ndarray:
 def _map_field(value, function):
     if value is None:
         return None
+    if isinstance(value, bool):     # a flag about the arrays (ViscoelasticState.in_plane): the
+        return False                # mapped or assembled arrays may not bear it out, so unknown
     if isinstance(value, tuple):
         return tuple(function(v) for v in value)
     return function(value)
@@ -83,7 +85,7 @@ def _map_field(value, function):
 
 def _map_state(state, function):
     """Apply ``function`` to every array of a state dataclass (fields are arrays, tuples of
-    arrays, or None)."""
+    arrays, None, or a bool flag, which becomes False)."""
     if state is None:
         return None
     return dataclasses.replace(state, **{f.name: _map_field(getattr(state, f.name), function)
@@ -110,7 +112,7 @@ def _store(out, result, block):
             if isinstance(value, tuple):
                 for v, t in zip(value, target):
                     t[block] = v
-            elif value is not None:
+            elif value is not None and not isinstance(value, bool):
                 target[block] = value
     else:
         out[block] = result

@@ -50,11 +50,15 @@ class ViscoelasticState:
         every arm sees the whole of S₀ and the split is not needed)
     arms : tuple of n_terms arrays (..., 6), Maxwell-arm stresses ``Q_i`` (reference
         configuration), Pa; one contiguous array per term keeps the update fast
+    in_plane : True when yz and xz are exactly 0 in every tensor (a history of plane-strain
+        increments), so that a plane-strain increment may update the other four alone; False
+        when that is not known (the update then looks at the tensors)
     """
 
     instantaneous: np.ndarray
     volumetric: np.ndarray | None
     arms: tuple
+    in_plane: bool = False
 
 
 class Viscoelastic(Material):
@@ -130,7 +134,7 @@ class Viscoelastic(Material):
         def zeros():
             return component_major_zeros(shape, (6,))        # the layout the kernels write
         return ViscoelasticState(zeros(), None if self._merged else zeros(),
-                                 tuple(zeros() for _ in self.g))
+                                 tuple(zeros() for _ in self.g), in_plane=True)
 
     def _arm_factors(self, dt: float):
         """``(a_i, γ_i)`` for the increment dt (γ → 1 as dt → 0), as Python floats; the last
@@ -148,7 +152,10 @@ class Viscoelastic(Material):
 
     def _in_plane(self, state) -> bool:
         """Whether the history has no out-of-plane shear (yz, xz): then a plane-strain
-        increment keeps it so, and the update runs on the first PLANE_COMPONENTS alone."""
+        increment keeps it so, and the update runs on the first PLANE_COMPONENTS alone
+        (``state.in_plane`` says so without looking)."""
+        if state.in_plane:
+            return True
         tails = [state.instantaneous, *state.arms] + ([] if self._merged else [state.volumetric])
         return not any(np.count_nonzero(x[..., PLANE_COMPONENTS:]) for x in tails)
 
@@ -158,10 +165,12 @@ class Viscoelastic(Material):
         does not change.
 
         ``plane`` (plane-strain S0 and S_vol, whose yz and xz are zero) with an in-plane history
-        updates only the first PLANE_COMPONENTS (the arms' others stay 0, and S has only those).
+        updates only the first PLANE_COMPONENTS (the arms' others stay 0, and S has only those);
+        the last value returned says whether it did (the new history is then in-plane).
         """
         a, gamma = self._arm_factors(dt)
-        n = PLANE_COMPONENTS if plane and self._in_plane(state) else 6
+        plane = plane and self._in_plane(state)
+        n = PLANE_COMPONENTS if plane else 6
         arms = []
         S0n, instantaneous = S0[..., :n], state.instantaneous[..., :n]
         change = S0n - instantaneous
@@ -187,7 +196,7 @@ class Viscoelastic(Material):
                 new += (gamma[i] * (k - g)) * change_vol
             S += new
             arms.append(arm)
-        return tuple(arms), S, history, gamma
+        return tuple(arms), S, history, gamma, plane
 
     def _kernel(self, F, state, dt, tangent, with_modulus=False, out=None):
         """``(P, new_state)``; with ``tangent`` ``(P, A, new_state)``; with ``with_modulus``
@@ -211,11 +220,11 @@ class Viscoelastic(Material):
                 out_state.instantaneous[...] = S0
                 if S_vol is not None:
                     out_state.volumetric[...] = S_vol
-        arms, S, history, gamma = self._arms(S0, S_vol, state, dt, with_history=tangent,
-                                             out=None if out is None else out_state.arms,
-                                             plane=kin.plane)
+        arms, S, history, gamma, in_plane = self._arms(
+            S0, S_vol, state, dt, with_history=tangent,
+            out=None if out is None else out_state.arms, plane=kin.plane)
         P = push_forward(kin, S, out_P)
-        new_state = ViscoelasticState(S0, S_vol, arms)
+        new_state = ViscoelasticState(S0, S_vol, arms, in_plane)
         if with_modulus:
             M = dilatational_modulus(r0)
             if out is not None:
