@@ -132,7 +132,7 @@ class PenaltyContact:
             raise InputError(f"damping = {float(damping.min())!r} is not allowed: must be >= 0")
         self.c_normal = damping * self.tributary * self.thickness                # N s/m
         self.n_points = points.shape[0]
-        self._reference_arc = self.surface.arc_length(points)[:2]
+        self._reference_arc = self.surface.arc_length(points)
         self._reference_points = points.copy()
         master_length = np.linalg.norm(points[self.master_edges[:, 1]]
                                        - points[self.master_edges[:, 0]], axis=1)
@@ -228,7 +228,7 @@ class PenaltyContact:
             warned = warn_deep_penetration(out.gap, self.element_size, self.slave_nodes, warned,
                                            t_new if time is None else time,
                                            n_new if step is None else step)
-        length, arc, _ = self.surface.arc_length(x)
+        length, arc = self.surface.arc_length(x)
         trial = ContactState(out.segment, out.stick_xi, out.slip, out.dissipation, out.status,
                              out.gap, out.normal, out.tangential, out.slave_force, length, arc,
                              out.damping_work, t_new, n_new, warned)

@@ -71,7 +71,6 @@ class MasterSurface:
         self._chain_head = self.start[:-1][self.chain[self.order]]
         self._rank = np.empty(m, dtype=np.int64)
         self._rank[self.order] = np.arange(m)
-        self._chain_start, self._chain_end = self.start[:-1].copy(), self.start[1:].copy()
         self._one_ordered_chain = self.n_chains == 1 and bool(np.all(self.order == np.arange(m)))
 
     @property
@@ -83,8 +82,8 @@ class MasterSurface:
         """Sorted unique node ids of the surface, (k,)."""
         return np.unique(self.edges)
 
-    def arc_length(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Current segment lengths, arc length at each segment's start, and chain perimeters.
+    def arc_length(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Current segment lengths and the arc length at each segment's start.
 
         Parameters
         ----------
@@ -94,7 +93,6 @@ class MasterSurface:
         -------
         length : (m,) segment lengths ``|x_b − x_a|``.
         s_start : (m,) arc length from the chain's first node to each segment's first node.
-        perimeter : (n_chains,) total length of each chain.
         """
         ends = np.ascontiguousarray(x).reshape(-1).take(self._end_dofs)   # (2 ends, 2, m)
         t = ends[1] - ends[0]
@@ -107,8 +105,7 @@ class MasterSurface:
         else:
             np.cumsum(length[self.order], out=cumulative[1:])
             s_start = (cumulative[:-1] - cumulative[self._chain_head])[self._rank]
-        perimeter = cumulative[self._chain_end] - cumulative[self._chain_start]
-        return length, s_start, perimeter
+        return length, s_start
 
 
 def _neighbours(edges: np.ndarray, name: str) -> tuple[np.ndarray, np.ndarray]:
