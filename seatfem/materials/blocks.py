@@ -49,18 +49,16 @@ TANGENT_BLOCK: int | None = 4096
 
 
 def component_major_zeros(points: tuple[int, ...], components: tuple[int, ...],
-                          dtype=np.float64, *, zero: bool = True) -> np.ndarray:
+                          dtype=np.float64) -> np.ndarray:
     """Zeros of shape ``points + components`` stored with the points innermost (of ``dtype``:
     the kernels keep the floating-point type of their input F, see :mod:`seatfem.model.body`).
-
-    ``zero=False`` leaves the values uninitialised, for a caller that writes every entry.
 
     >>> P = component_major_zeros((5,), (3, 3))
     >>> P.shape, P[:, 0, 1].flags.c_contiguous
     ((5, 3, 3), True)
     """
     c, p = len(components), len(points)
-    storage = (np.zeros if zero else np.empty)(tuple(components) + tuple(points), dtype=dtype)
+    storage = np.zeros(tuple(components) + tuple(points), dtype=dtype)
     return storage.transpose(tuple(range(c, c + p)) + tuple(range(c)))   # (np.moveaxis is slower)
 
 

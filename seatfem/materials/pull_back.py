@@ -47,11 +47,11 @@ def _zeros(points, components, out, dtype):
 
 
 def plane_voigt(points, out, dtype) -> np.ndarray:
-    """A component-major ``points + (6,)`` array (or ``out``) for a plane-strain result: its
-    out-of-plane shears (yz, xz) zero, its first :data:`PLANE_COMPONENTS` left for the caller
-    to write."""
+    """A component-major ``points + (6,)`` array for a plane-strain result: fresh zeros, or
+    ``out`` with its out-of-plane shears (yz, xz) zeroed; the first :data:`PLANE_COMPONENTS`
+    are for the caller to write."""
     if out is None:
-        out = component_major_zeros(points, (6,), dtype, zero=False)
+        return component_major_zeros(points, (6,), dtype)
     out[..., PLANE_COMPONENTS:] = 0.0
     return out
 
