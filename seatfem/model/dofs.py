@@ -64,6 +64,8 @@ class DofMap:
         first = int(self._flat[0]) if self._flat.size else 0
         consecutive = np.array_equal(self._flat, np.arange(first, first + self._flat.size))
         self._free = slice(first, first + self._flat.size) if consecutive else self._flat
+        # every mesh point an independent node: u(q) is q itself, read as (n_points, 2)
+        self._identity = consecutive and first == 0 and self.n_dof == 2 * self.n_points
         self._dof_of_flat = np.full(2 * n_points, -1, dtype=np.int64)
         self._dof_of_flat[self._flat] = np.arange(self.n_node_dofs)
         self._is_rigid = is_rigid
@@ -102,7 +104,13 @@ class DofMap:
         return moved, rotated
 
     def nodal(self, q: np.ndarray) -> np.ndarray:
-        """Nodal displacements u(q), shape (n_points, 2); zero on inactive nodes."""
+        """Nodal displacements u(q), shape (n_points, 2); zero on inactive nodes.
+
+        Where every mesh point is an independent node (no rigid body, no inactive point) this
+        is a read-only view of ``q`` (the explicit loop asks for it twice per increment): copy
+        it to keep it while ``q`` changes."""
+        if self._identity:
+            return _read_only(q.reshape(self.n_points, 2))
         u = np.zeros((self.n_points, 2))
         u.reshape(-1)[self._free] = q[: self.n_node_dofs]
         for r, (nodes, _, k) in enumerate(self._rigid):
@@ -110,7 +118,10 @@ class DofMap:
         return u
 
     def nodal_velocity(self, q: np.ndarray, qdot: np.ndarray) -> np.ndarray:
-        """Nodal velocities v = G(q) q̇, shape (n_points, 2): ``v_j = v_r + θ̇ e_z × R d_j``."""
+        """Nodal velocities v = G(q) q̇, shape (n_points, 2): ``v_j = v_r + θ̇ e_z × R d_j`` (a
+        read-only view of ``q̇`` where :meth:`nodal` is one of ``q``)."""
+        if self._identity:
+            return _read_only(qdot.reshape(self.n_points, 2))
         v = np.zeros((self.n_points, 2))
         v.reshape(-1)[self._free] = qdot[: self.n_node_dofs]
         for r, (nodes, _, k) in enumerate(self._rigid):
@@ -122,7 +133,10 @@ class DofMap:
         return v
 
     def reduce(self, f: np.ndarray, q: np.ndarray) -> np.ndarray:
-        """Generalised force Gᵀ f from nodal forces f of shape (n_points, 2); returns (n_dof,)."""
+        """Generalised force Gᵀ f from nodal forces f of shape (n_points, 2); returns (n_dof,)
+        (``f`` itself, flattened, where :meth:`nodal` is a view of ``q``)."""
+        if self._identity:
+            return f.reshape(-1)
         out = np.empty(self.n_dof)
         out[: self.n_node_dofs] = f.reshape(-1)[self._free]
         for r, (nodes, _, k) in enumerate(self._rigid):
@@ -160,3 +174,9 @@ class DofMap:
                 diag[k] = -np.sum(rd * f[nodes])
             Kq = (Kq + sp.diags(diag)).tocsr()
         return Kq
+
+
+def _read_only(view: np.ndarray) -> np.ndarray:
+    """``view`` marked read-only, so that writing into it fails instead of changing q."""
+    view.flags.writeable = False
+    return view

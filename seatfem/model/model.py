@@ -148,8 +148,8 @@ class Model:
         return float(self.nodal_mass.sum() + sum(r.point_mass_kg for r in self.rigid_bodies))
 
     def nodal_displacement(self, q: np.ndarray) -> np.ndarray:
-        """Displacement of every mesh point, (n_points, 2)."""
-        return self.dofs.nodal(q)
+        """Displacement of every mesh point, (n_points, 2) (a fresh array)."""
+        return np.array(self.dofs.nodal(q))
 
     def current_positions(self, q: np.ndarray) -> np.ndarray:
         """x = X + u(q), (n_points, 2)."""
