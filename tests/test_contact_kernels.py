@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from seatfem.contact import SLIP, STICK, PenaltyContact
+from seatfem.contact.friction import pair_forces
 from seatfem.contact.kinematics import segment_pair, vertex_pair
 from seatfem.verification import contact as problems
 from seatfem.verification.contact import arc_scene, flat_master
@@ -35,6 +36,21 @@ def test_segment_kinematics_derivatives(name):
                               "d_" + name)
     np.testing.assert_allclose(_fd(value, q), getattr(kin, "d_" + name), atol=1e-8)
     np.testing.assert_allclose(_fd(grad, q), getattr(kin, "h_" + name), atol=1e-7)
+
+
+def test_pair_forces_in_closed_form_are_the_penalty_gradients():
+    """f = F_N ∇g + F_T (L∇ξ + c∇L), c = −F_T/(k_T L), from segment_pair's gradients."""
+    rng = np.random.default_rng(3)
+    q = rng.normal(size=(7, 6))
+    kin = segment_pair(q[:, :2], q[:, 2:4], q[:, 4:])
+    fn, ft, k_t = rng.random(7), rng.normal(size=7), 1.0 + rng.random(7)
+    c = -ft / (k_t * kin.length)
+    expected = fn[:, None] * kin.d_gap + ft[:, None] * (kin.length[:, None] * kin.d_xi
+                                                        + c[:, None] * kin.d_length)
+    f = pair_forces(kin.normal.T, kin.tangent.T, kin.gap, kin.xi, kin.length, fn, ft, k_t)
+    np.testing.assert_allclose(f, expected, rtol=1e-12, atol=1e-12 * np.abs(expected).max())
+    np.testing.assert_allclose(f[:, 0::2].sum(axis=1), 0.0, atol=1e-12)   # balanced
+    np.testing.assert_allclose(f[:, 1::2].sum(axis=1), 0.0, atol=1e-12)
 
 
 def test_vertex_kinematics_derivatives():

@@ -1,11 +1,14 @@
 """The contact force, tangent and state on two small frictional sliding problems, call by call,
 equal to a saved reference to the last bit.
 
-The reference ``test_contact_reference.npz`` was written by the implementation before the
+The reference ``test_contact_reference.npz`` was first written by the implementation before the
 explicit force path was rewritten for speed (fewer numpy calls, the same floating-point
-operations in the same order), so this test shows that the rewrite changed no result. A change
+operations in the same order), so this test showed that the rewrite changed no result. A change
 that reorders the arithmetic on purpose may compare to round-off instead (``rtol`` ~1e-12) and
-must then rewrite the file (``python tests/test_contact_reference.py``) and say why.
+must then rewrite the file (``python tests/test_contact_reference.py``) and say why. Rewritten
+once since: when a segment pair's gap, ξ and length came from the search and its forces from
+the closed form of :func:`~seatfem.contact.friction.pair_forces` (against the previous file
+every field agreed to 1e-14 of its largest value, statuses, segments and searches exactly).
 
 Scenes (``reference_calls``): a row of slave nodes pressed into a circular master arc, with
 friction and normal damping, slid back and forth across several segments (stick, slip, slip

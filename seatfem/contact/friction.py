@@ -84,12 +84,41 @@ def return_mapping(normal_force: np.ndarray, xi: np.ndarray, stick_xi: np.ndarra
     return FrictionResult(force, slipping, slip_increment, new_stick, fresh)
 
 
-def pair_forces(kin: PairKinematics, normal_force: np.ndarray, result: FrictionResult,
+def pair_forces(normal: np.ndarray, unit_tangent: np.ndarray, gap: np.ndarray, xi: np.ndarray,
+                length: np.ndarray, normal_force: np.ndarray, tangential_force: np.ndarray,
                 k_tangent: np.ndarray) -> np.ndarray:
-    """Force on the pair's nodes ``f = F_N ∇g + F_T (L∇ξ + c∇L)``, shape ``(p, 6)``."""
-    c = -result.tangential_force / (k_tangent * kin.length)
-    direction = kin.length[:, None] * kin.d_xi + c[:, None] * kin.d_length
-    return normal_force[:, None] * kin.d_gap + result.tangential_force[:, None] * direction
+    """Force on the pair's nodes ``f = F_N ∇g + F_T (L∇ξ + c∇L)``, shape ``(p, 6)``.
+
+    ``normal`` and ``unit_tangent`` are the segments' ``n``, ``t̂`` ``(2, p)``; ``gap``, ``xi``,
+    ``length`` the pairs' ``g``, ``ξ``, ``L``; the forces and ``k_tangent`` ``(p,)``. With the
+    gradients of :mod:`~seatfem.contact.kinematics` (``w = d − 2ξt = g n − ξLt̂``) the sum is,
+    on the slave node and the segment's second end,
+
+        f_s = F_N n + F_T t̂,        f_2 = (F_T g/L − F_N ξ) n + F_T (c − ξ) t̂,
+
+    and ``f_1 = −f_s − f_2`` (the pair's forces balance).
+
+    >>> n, t = np.array([[0.0], [-1.0]]), np.array([[1.0], [0.0]])
+    >>> pair_forces(n, t, np.array([-0.1]), np.array([0.25]), np.array([1.0]), np.array([2.0]),
+    ...             np.array([0.0]), np.array([1.0]))[0] + 0.0    # F_N shared as 1 − ξ, ξ
+    array([ 0. , -2. ,  0. ,  1.5,  0. ,  0.5])
+    """
+    c = tangential_force / (k_tangent * length)
+    np.negative(c, out=c)
+    p = gap.shape[0]
+    along = np.empty((2, 2, p))                    # (f_s, f_2) × (along n, along t̂)
+    along[0, 0], along[0, 1] = normal_force, tangential_force
+    np.multiply(tangential_force / length, gap, out=along[1, 0])
+    along[1, 0] -= normal_force * xi
+    c -= xi
+    np.multiply(tangential_force, c, out=along[1, 1])
+    f = np.empty((3, 2, p))                        # nodes (s, 1, 2) × (x, y)
+    ends = f[::2]                                  # (f_s, f_2)
+    np.multiply(along[:, :1], normal, out=ends)
+    ends += along[:, 1:] * unit_tangent
+    np.add(f[0], f[2], out=f[1])
+    np.negative(f[1], out=f[1])
+    return f.reshape(6, p).T
 
 
 def pair_tangent(kin: PairKinematics, normal_force: np.ndarray, k_normal: np.ndarray,

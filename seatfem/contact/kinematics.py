@@ -41,8 +41,8 @@ _B = np.block([[_I2, -_I2, np.zeros((2, 2))], [np.zeros((2, 2)), -_I2, _I2]])  #
 class PairKinematics:
     """Gap, master coordinate and segment length of p pairs, with derivatives in q (6 dofs).
 
-    Shapes: scalars ``(p,)``; gradients ``(p, 6)``; Hessians ``(p, 6, 6)`` (None when not asked).
-    ``normal`` and ``tangent`` are ``(p, 2)`` unit vectors of the segment.
+    Shapes: scalars ``(p,)``; gradients ``(p, 6)``; Hessians ``(p, 6, 6)``. ``normal`` and
+    ``tangent`` are ``(p, 2)`` unit vectors of the segment.
     """
 
     gap: np.ndarray
@@ -53,9 +53,9 @@ class PairKinematics:
     d_gap: np.ndarray
     d_xi: np.ndarray
     d_length: np.ndarray
-    h_gap: np.ndarray | None = None
-    h_xi: np.ndarray | None = None
-    h_length: np.ndarray | None = None
+    h_gap: np.ndarray
+    h_xi: np.ndarray
+    h_length: np.ndarray
 
 
 def _to_q(grad_dt: np.ndarray) -> np.ndarray:
@@ -71,8 +71,7 @@ def _hessian_to_q(h_dd, h_dt, h_tt) -> np.ndarray:
     return np.einsum("ai,pab,bj->pij", _B, h, _B, optimize=True)
 
 
-def segment_pair(xs: np.ndarray, x1: np.ndarray, x2: np.ndarray, second: bool = True
-                 ) -> PairKinematics:
+def segment_pair(xs: np.ndarray, x1: np.ndarray, x2: np.ndarray) -> PairKinematics:
     """Kinematics of slave points ``xs`` against segments ``x1→x2`` (all ``(p, 2)``).
 
     >>> k = segment_pair(np.array([[0.25, -0.1]]), np.array([[0.0, 0.0]]), np.array([[1.0, 0.0]]))
@@ -108,8 +107,6 @@ def segment_pair(xs: np.ndarray, x1: np.ndarray, x2: np.ndarray, second: bool = 
     in_q = (_B.T @ grad.reshape(4, 3 * p)).reshape(6, 3, p)               # ∇_q = Bᵀ ∇_(d,t)
     d_gap, d_xi, d_len = in_q[:, 0].T, in_q[:, 1].T, in_q[:, 2].T
     t, d, th, n, w = tc.T, dc.T, grad[2:, 2].T, grad[:2, 0].T, wc.T
-    if not second:
-        return PairKinematics(g, xi, L, n, th, d_gap, d_xi, d_len)
     eye = np.broadcast_to(_I2, (p, 2, 2))
     outer = lambda a, b: a[:, :, None] * b[:, None, :]  # noqa: E731  (p,2)x(p,2) -> (p,2,2)
     zero22 = np.zeros((p, 2, 2))

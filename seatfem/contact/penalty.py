@@ -44,6 +44,7 @@ from seatfem.contact.surface import MasterSurface, tributary_lengths
 from seatfem.errors import InputError, check_range
 
 _STICK, _SLIP = int(STICK), int(SLIP)     # plain ints: an enum member costs a lookup per use
+_TURN = np.array([[1.0], [-1.0]])         # (t̂_y, t̂_x) → n = (t̂_y, −t̂_x)
 
 
 class PenaltyContact:
@@ -204,15 +205,16 @@ class PenaltyContact:
     # -- the work -------------------------------------------------------------------------------
     def _evaluate(self, x, dt, state, with_tangent, time=None, step=None):
         x = np.ascontiguousarray(x, dtype=float)
-        seg, xi_raw, distance, line_gap, dofs = self.search.closest(x)
-        near = distance <= self.search_distance
+        nearest = self.search.closest(x)
+        seg, xi_raw = nearest.segment, nearest.xi
+        near = nearest.distance <= self.search_distance
         low, high = self._xi_low[seg], self._xi_high[seg]
         inside = near & (xi_raw >= low) & (xi_raw <= high)
         # an open node remembers its foot point: if it touches in the next call, that is where
         # it entered, and its stick point starts there (friction acts in the first contact step)
-        out = PairCollector(self.slave_nodes.size, state, inside=inside, gap=line_gap,
+        out = PairCollector(self.slave_nodes.size, state, inside=inside, gap=nearest.gap,
                             segment=seg, xi=xi_raw)
-        self._segment_pairs(x, dt, state, (inside & (line_gap < 0.0)).nonzero()[0], seg, dofs,
+        self._segment_pairs(x, dt, state, (inside & (nearest.gap < 0.0)).nonzero()[0], nearest,
                             out, with_tangent)
         beyond = near & ~inside                          # the nearest point is a segment end
         if np.count_nonzero(beyond):
@@ -244,23 +246,25 @@ class PenaltyContact:
             return normal_force(self.k_normal[j], gap, dt)
         return normal_force(self.k_normal[j], gap, dt, self.c_normal[j], state.gap[j])
 
-    def _segment_pairs(self, x, dt, state, j, seg, dofs, out, with_tangent):
+    def _segment_pairs(self, x, dt, state, j, nearest, out, with_tangent):
         """Pairs ``j`` that touch inside a segment: normal force and friction.
 
-        ``seg`` (k,) are the nearest segments and ``dofs`` (k, 6) the dofs of (x_s, x_1, x_2).
+        ``nearest`` is the search's :class:`~seatfem.contact.search.NearestSegments`: its gap,
+        ξ and segment vector are the pairs' own (the tangent adds the derivatives of
+        :func:`~seatfem.contact.kinematics.segment_pair`).
         """
         if not j.size:
             return
-        dofs, seg = dofs[j], seg[j]
-        at = x.reshape(-1).take(dofs.T)          # (6, p): the pairs' coordinates, component-major
-        kin = segment_pair(at[0:2].T, at[2:4].T, at[4:6].T, with_tangent)
-        out.gap[j] = kin.gap
-        fn, k_eff, damping_force = self._normal_force(j, kin.gap, dt, state)
-        stick_xi = carried_stick_points(self.surface, state, j, seg, kin.xi)
+        dofs, seg, gap, xi = nearest.dofs[j], nearest.segment[j], nearest.gap[j], nearest.xi[j]
+        length = nearest.length[j]
+        unit = np.divide(nearest.tangent[:, j], length)              # t̂ (2, p)
+        normal = np.multiply(unit[::-1], _TURN)                      # n = (t̂_y, −t̂_x)
+        fn, k_eff, damping_force = self._normal_force(j, gap, dt, state)
+        stick_xi = carried_stick_points(self.surface, state, j, seg, xi)
         k_tangent = self.k_tangent[j]
-        result = return_mapping(fn, kin.xi, stick_xi, kin.length, k_tangent, self.friction,
+        result = return_mapping(fn, xi, stick_xi, length, k_tangent, self.friction,
                                 fresh=state.segment[j] < 0)
-        f6 = pair_forces(kin, fn, result, k_tangent)
+        f6 = pair_forces(normal, unit, gap, xi, length, fn, result.tangential_force, k_tangent)
         out.normal[j], out.tangential[j] = fn, result.tangential_force
         out.segment[j], out.stick_xi[j] = seg, result.stick_xi
         out.status[j] = _STICK
@@ -269,10 +273,14 @@ class PenaltyContact:
             out.slip[j] += result.slip_increment
             out.dissipation[j] += np.abs(result.tangential_force) * result.slip_increment
         if self._damped:                                 # without damping its work stays 0
-            closing = np.where(np.isfinite(state.gap[j]), state.gap[j] - kin.gap, 0.0)
+            closing = np.where(np.isfinite(state.gap[j]), state.gap[j] - gap, 0.0)
             out.damping_work[j] += damping_force * closing
-        blocks = (pair_tangent(kin, fn, k_eff, result, k_tangent, self.friction,
-                               self._secant_pairs(state, j, result)) if with_tangent else None)
+        blocks = None
+        if with_tangent:
+            at = x.reshape(-1).take(dofs.T)      # (6, p): the pairs' coordinates, component-major
+            kin = segment_pair(at[0:2].T, at[2:4].T, at[4:6].T)
+            blocks = pair_tangent(kin, fn, k_eff, result, k_tangent, self.friction,
+                                  self._secant_pairs(state, j, result))
         out.add(j, None, f6, blocks, dofs=dofs)
 
     def _vertex_pairs(self, x, dt, state, v, seg, at_start, neighbour, out, with_tangent):

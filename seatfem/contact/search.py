@@ -17,8 +17,22 @@ Between searches every call projects each slave node on all its candidates at on
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 from scipy.spatial import cKDTree
+
+
+class NearestSegments(NamedTuple):
+    """The nearest master segment of each of k slave nodes (:meth:`SegmentSearch.closest`)."""
+
+    segment: np.ndarray     # (k,) segment index (0 where there is none)
+    xi: np.ndarray          # (k,) unclamped master coordinate of the foot on its line
+    distance: np.ndarray    # (k,) m to the segment (inf where no candidate)
+    gap: np.ndarray         # (k,) (x_s − x_1)·n on the segment's line
+    tangent: np.ndarray     # (2, k) t = x_2 − x_1
+    length: np.ndarray      # (k,) |t|
+    dofs: np.ndarray        # (k, 6) dofs 2·node + component of (x_s, x_1, x_2)
 
 
 class SegmentSearch:
@@ -62,19 +76,15 @@ class SegmentSearch:
         self.n_searches += 1
         return self._candidates
 
-    def closest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
-                                              np.ndarray]:
-        """:func:`closest_segment` over the current candidates, and the pair dofs.
-
-        Returns ``(segment, xi, distance, normal_gap)``, each ``(k,)``, and ``dofs`` ``(k, 6)``,
-        the dofs ``2·node + component`` of each slave node and of the two ends of its nearest
-        segment, ordered ``(x_s, x_1, x_2)``. The gather layout is kept until the next search.
-        """
+    def closest(self, x: np.ndarray) -> NearestSegments:
+        """:func:`closest_segment` over the current candidates, with the nearest segments'
+        vectors and the pair dofs (:class:`NearestSegments`). The gather layout is kept until
+        the next search."""
         candidates = self.candidates(x)
         if self._table is None or self._table.candidates is not candidates:
             self._table = CandidateTable(self.edges, self.slave_nodes, candidates)
-        segment, xi, distance, gap, entry = self._table.nearest(x)
-        return segment, xi, distance, gap, self._table.pair_dofs[entry]
+        *nearest, entry = self._table.nearest(x)
+        return NearestSegments(*nearest, self._table.pair_dofs[entry])
 
     def _search(self, x: np.ndarray) -> np.ndarray:
         a, b = x[self.edges[:, 0]], x[self.edges[:, 1]]
@@ -161,10 +171,10 @@ class CandidateTable:
         self._column = np.arange(slots.shape[1])
         self._flat_slots = slots.ravel()
 
-    def nearest(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray,
-                                              np.ndarray]:
+    def nearest(self, x: np.ndarray) -> tuple[np.ndarray, ...]:
         """``(segment, xi, distance, normal_gap)`` of :func:`closest_segment`, each ``(k,)``,
-        and the winning ``entry`` (k,), an index into the flattened ``(c, k)`` table (e.g. of
+        the winning segments' ``t = x_2 − x_1`` ``(2, k)`` and lengths ``(k,)``, and the winning
+        ``entry`` (k,), an index into the flattened ``(c, k)`` table (e.g. of
         :attr:`pair_dofs`)."""
         at = np.ascontiguousarray(x).reshape(-1).take(self._dofs)           # (8, c, k)
         d_and_t = at[:4] - at[4:]
@@ -173,11 +183,13 @@ class CandidateTable:
             tt, dt = t * t, d * t
             inv_L2 = 1.0 / (tt[0] + tt[1])                                # (c, k)
             xi = (dt[0] + dt[1]) * inv_L2
-            foot = xi.clip(0.0, 1.0)
-            rx, ry = d[0] - foot * t[0], d[1] - foot * t[1]
-            dist2 = np.fmin(rx * rx + ry * ry + self._empty, np.inf)      # NaN → inf
-            gap = (d[0] * t[1] - d[1] * t[0]) / np.sqrt(1.0 / inv_L2)     # (x_s − x_1)·n
+            r = d - xi.clip(0.0, 1.0) * t                                 # x_s − foot (2, c, k)
+            r *= r
+            dist2 = np.fmin(r[0] + r[1] + self._empty, np.inf)            # NaN → inf
             best = dist2.argmin(axis=0) * self._column.size + self._column   # into (c·k,)
+            (dx, dy, tx, ty) = won = d_and_t.reshape(4, -1)[:, best]      # the winners' d, t
+            length = np.sqrt(1.0 / inv_L2.ravel()[best])
+            gap = (dx * ty - dy * tx) / length                            # (x_s − x_1)·n
             distance = np.sqrt(dist2.ravel()[best])
             segment = np.where(np.isfinite(distance), self._flat_slots[best], 0)
-        return segment, xi.ravel()[best], distance, gap.ravel()[best], best
+        return segment, xi.ravel()[best], distance, gap, won[2:], length, best
