@@ -66,12 +66,22 @@ class Hyperfoam(Hyperelastic):
         return float(np.sum(2.0 * self.mu * (1.0 / 3.0 + self.beta)))
 
     def principal_response(self, lam, log_lam, J, log_J, *, pairs=PAIRS, tangent=False):
-        powers = [[_exp(a * e) for e in log_lam] for a in self._alphas]           # λ_a^α
+        # a plane-strain stress needs θ₁₂ alone, and its expm1(α Δ₁₂) = λ₁^α/λ₂^α − 1 also gives
+        # λ₂^α = λ₁^α/(1 + expm1(α Δ₁₂)), one exp less per exponent (the tangent keeps exp(α e₂):
+        # its zz entries cancel to ~1e-4 of their terms, and the eigen route, which may order
+        # the stretches otherwise, must agree with it to round-off)
+        ratios = [np.expm1(a * np.subtract(log_lam[0], log_lam[1])) for a in self._alphas] \
+            if pairs == PAIRS[:1] else None
+        powers = [[_exp(a * e) for e in log_lam] if ratios is None else
+                  _second_from_first(_exp(a * log_lam[0]), ratios[i], _exp(a * log_lam[2]))
+                  for i, a in enumerate(self._alphas)]                            # λ_a^α
         volume = [(2.0 * m / a) * np.exp((-a * b) * log_J) for m, a, b in self._terms]
         pressure_like = _total(volume)
         tau = tuple(_total([c * p[k] for c, p in zip(self._alpha_coef, powers)]) - pressure_like
                     for k in range(3))
-        theta = tuple(self._divided_difference(lam, log_lam, powers, a, b) for a, b in pairs)
+        theta = tuple(self._divided_difference(lam, log_lam, powers, a, b,
+                                               ratios if (a, b) == (0, 1) else None)
+                      for a, b in pairs)
         dtau = None
         if tangent:
             vol = _total([v * a * b for v, (_, a, b) in zip(volume, self._terms)])
@@ -80,18 +90,20 @@ class Hyperfoam(Hyperelastic):
             dtau = tuple(tuple(diag[a] + vol if a == b else vol for b in range(3)) for a in range(3))
         return PrincipalResponse(tau, theta, dtau)
 
-    def _divided_difference(self, lam, log_lam, powers, a: int, b: int):
+    def _divided_difference(self, lam, log_lam, powers, a: int, b: int, ratios=None):
         """``θ_ab = Σ_i c_i λ_b^α_i expm1(α_i Δ) / (λ_b² expm1(2Δ))``, ``Δ = e_a − e_b`` (the
         1/Δ of both divided differences cancels); its limit ``Σ_i c_i λ^α_i α_i/2 / λ²`` where
-        ``Δ = 0``. ``c_i = Σ 2μ/α`` per unique exponent."""
+        ``Δ = 0``. ``c_i = Σ 2μ/α`` per unique exponent; ``ratios`` the ``expm1(α_i Δ)`` if the
+        caller has them."""
         delta = np.subtract(log_lam[a], log_lam[b])
         zero = np.equal(delta, 0.0)
         safe = np.add(delta, zero)                       # 1 where Δ = 0 (replaced below)
         squared = np.multiply(lam[b], lam[b])
         denominator = np.expm1(np.multiply(2.0, safe))
         denominator *= squared
-        numerator = _total([(c * p[b]) * np.expm1(al * safe)
-                            for c, p, al in zip(self._alpha_coef, powers, self._alphas)])
+        if ratios is None:                               # (0 where Δ = 0, replaced below)
+            ratios = [np.expm1(al * delta) for al in self._alphas]
+        numerator = _total([(c * p[b]) * x for c, p, x in zip(self._alpha_coef, powers, ratios)])
         theta = np.divide(numerator, denominator)
         if np.count_nonzero(zero):
             limit = _total([(0.5 * c * al) * p[b] for c, p, al in zip(self._alpha_coef, powers, self._alphas)])
@@ -104,6 +116,11 @@ class Hyperfoam(Hyperelastic):
             volumetric = np.expm1(-a * b * log_J) / b if b != 0.0 else -a * log_J
             W = W + 2.0 * m / a**2 * (sum(np.exp(a * e) for e in log_lam) - 3.0 + volumetric)
         return W
+
+
+def _second_from_first(first, ratio, third) -> list:
+    """``[λ₁^α, λ₂^α, λ₃^α]`` from ``λ₁^α``, ``expm1(α(e₁ − e₂))`` and ``λ₃^α``."""
+    return [first, first / (ratio + 1.0), third]
 
 
 def _exp(x):
