@@ -70,8 +70,10 @@ class Hyperfoam(Hyperelastic):
         # λ₂^α = λ₁^α/(1 + expm1(α Δ₁₂)), one exp less per exponent (the tangent keeps exp(α e₂):
         # its zz entries cancel to ~1e-4 of their terms, and the eigen route, which may order
         # the stretches otherwise, must agree with it to round-off)
-        ratios = [np.expm1(a * np.subtract(log_lam[0], log_lam[1])) for a in self._alphas] \
-            if pairs == PAIRS[:1] else None
+        delta = ratios = None
+        if pairs == PAIRS[:1]:
+            delta = np.subtract(log_lam[0], log_lam[1])
+            ratios = [np.expm1(a * delta) for a in self._alphas]
         powers = [[_exp(a * e) for e in log_lam] if ratios is None else
                   _second_from_first(_exp(a * log_lam[0]), ratios[i], _exp(a * log_lam[2]))
                   for i, a in enumerate(self._alphas)]                            # λ_a^α
@@ -80,7 +82,7 @@ class Hyperfoam(Hyperelastic):
         tau = tuple(_total([c * p[k] for c, p in zip(self._alpha_coef, powers)]) - pressure_like
                     for k in range(3))
         theta = tuple(self._divided_difference(lam, log_lam, powers, a, b,
-                                               ratios if (a, b) == (0, 1) else None)
+                                               (delta, ratios) if ratios is not None else None)
                       for a, b in pairs)
         dtau = None
         if tangent:
@@ -90,12 +92,12 @@ class Hyperfoam(Hyperelastic):
             dtau = tuple(tuple(diag[a] + vol if a == b else vol for b in range(3)) for a in range(3))
         return PrincipalResponse(tau, theta, dtau)
 
-    def _divided_difference(self, lam, log_lam, powers, a: int, b: int, ratios=None):
+    def _divided_difference(self, lam, log_lam, powers, a: int, b: int, known=None):
         """``θ_ab = Σ_i c_i λ_b^α_i expm1(α_i Δ) / (λ_b² expm1(2Δ))``, ``Δ = e_a − e_b`` (the
         1/Δ of both divided differences cancels); its limit ``Σ_i c_i λ^α_i α_i/2 / λ²`` where
-        ``Δ = 0``. ``c_i = Σ 2μ/α`` per unique exponent; ``ratios`` the ``expm1(α_i Δ)`` if the
-        caller has them."""
-        delta = np.subtract(log_lam[a], log_lam[b])
+        ``Δ = 0``. ``c_i = Σ 2μ/α`` per unique exponent; ``known`` is ``(Δ, [expm1(α_i Δ)])``
+        if the caller has them."""
+        delta, ratios = (np.subtract(log_lam[a], log_lam[b]), None) if known is None else known
         zero = np.equal(delta, 0.0)
         safe = np.add(delta, zero)                       # 1 where Δ = 0 (replaced below)
         squared = np.multiply(lam[b], lam[b])
