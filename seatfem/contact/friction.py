@@ -103,15 +103,13 @@ def pair_forces(normal: np.ndarray, unit_tangent: np.ndarray, gap: np.ndarray, x
     ...             np.array([0.0]), np.array([1.0]))[0] + 0.0    # F_N shared as 1 − ξ, ξ
     array([ 0. , -2. ,  0. ,  1.5,  0. ,  0.5])
     """
-    c = tangential_force / (k_tangent * length)
-    np.negative(c, out=c)
+    c_minus_xi = -(tangential_force / (k_tangent * length)) - xi     # c − ξ
     p = gap.shape[0]
     along = np.empty((2, 2, p))                    # (f_s, f_2) × (along n, along t̂)
     along[0, 0], along[0, 1] = normal_force, tangential_force
     np.multiply(tangential_force / length, gap, out=along[1, 0])
     along[1, 0] -= normal_force * xi
-    c -= xi
-    np.multiply(tangential_force, c, out=along[1, 1])
+    np.multiply(tangential_force, c_minus_xi, out=along[1, 1])
     f = np.empty((3, 2, p))                        # nodes (s, 1, 2) × (x, y)
     ends = f[::2]                                  # (f_s, f_2)
     np.multiply(along[:, :1], normal, out=ends)

@@ -58,11 +58,6 @@ class PairKinematics:
     h_length: np.ndarray
 
 
-def _to_q(grad_dt: np.ndarray) -> np.ndarray:
-    """(p, 4) gradient in (d, t) → (p, 6) gradient in (x_s, x_1, x_2)."""
-    return grad_dt @ _B
-
-
 def _hessian_to_q(h_dd, h_dt, h_tt) -> np.ndarray:
     """(p, 2, 2) blocks of the (d, t) Hessian → (p, 6, 6) Hessian in (x_s, x_1, x_2)."""
     top = np.concatenate([h_dd, h_dt], axis=2)
