@@ -111,18 +111,19 @@ def deformation_gradients(body, u: np.ndarray) -> np.ndarray:
     return F
 
 
-def body_call(body, u, w, dt, body_state, repeats: int) -> float:
-    """Seconds of ``body.internal_force`` averaged over the calls that evaluate the
-    bulk viscosity's scales (one in ``wave_speed_interval``) and those that keep them."""
-    bv = body.bulk_viscosity
+def body_call(group, u, w, dt, states, repeats: int) -> float:
+    """Seconds of ``group.internal_force`` (a model's bodies that share a force path) averaged
+    over the calls that evaluate the bulk viscosity's scales (one in ``wave_speed_interval``)
+    and those that keep them."""
+    bv = group.path.bulk_viscosity
     if bv is None:
-        return median_seconds(lambda: body.internal_force(u, w, dt, body_state), repeats, warm_up=True)
-    kept = dataclasses.replace(body_state, wave_speed_age=0)
-    if kept.wave_speed is None:
-        kept = body.internal_force(u, w, dt, body_state)[1]
-    fresh = dataclasses.replace(body_state, wave_speed=None)
-    t_kept = median_seconds(lambda: body.internal_force(u, w, dt, kept), repeats, warm_up=True)
-    t_fresh = median_seconds(lambda: body.internal_force(u, w, dt, fresh), repeats, warm_up=True)
+        return median_seconds(lambda: group.internal_force(u, w, dt, states), repeats, warm_up=True)
+    kept = [dataclasses.replace(s, wave_speed_age=0) for s in states]
+    if kept[0].wave_speed is None:
+        kept = group.internal_force(u, w, dt, states)[1]
+    fresh = [dataclasses.replace(s, wave_speed=None) for s in states]
+    t_kept = median_seconds(lambda: group.internal_force(u, w, dt, kept), repeats, warm_up=True)
+    t_fresh = median_seconds(lambda: group.internal_force(u, w, dt, fresh), repeats, warm_up=True)
     n = bv.wave_speed_interval
     return (t_fresh + (n - 1) * t_kept) / n
 
@@ -152,11 +153,15 @@ def breakdown(model, state, repeats: int) -> dict[str, float]:
         material += median_seconds(
             lambda: body.material.first_piola_kirchhoff(F, body_state.material, dt), repeats,
             warm_up=True)
-        bodies += body_call(body, u, w, dt, body_state, repeats)
-        kinematics += median_seconds(lambda: body.deformation_gradient(u), repeats, warm_up=True)
-        at_rest += median_seconds(lambda: body.internal_force(u, None, dt, body_state), repeats, warm_up=True)
-        fe = np.ones((2,) + body.cells.T.shape, dtype=body.dtype)
-        scatter += median_seconds(lambda: body.scatter.vector(fe), repeats, warm_up=True)
+    for group in model.force_groups:          # the bodies that share a force path, at once
+        states = [s.bodies[i] for i in group.members]
+        path = group.path
+        bodies += body_call(group, u, w, dt, states, repeats)
+        kinematics += median_seconds(lambda: path.kinematics(u), repeats, warm_up=True)
+        at_rest += median_seconds(lambda: group.internal_force(u, None, dt, states), repeats,
+                                  warm_up=True)
+        fe = np.ones((2,) + path.cells.T.shape, dtype=path.dtype)
+        scatter += median_seconds(lambda: path.scatter.vector(fe), repeats, warm_up=True)
     contact = sum(median_seconds(lambda: c.force(x, dt, cs), repeats, warm_up=True)
                   for c, cs in zip(model.contacts, s.contacts))
     parts["material"] = material

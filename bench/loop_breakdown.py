@@ -5,7 +5,7 @@ warm caches; in the running loop the bodies' arrays (megabytes at 10k elements) 
 caches between stages, and small-array, Python-heavy code pays for it: on the 10k-element
 throughput model the contact took 375 µs per increment in the loop against 250 µs alone, the
 bodies 3.0 ms against 2.2 ms. This module times the stages inside a real run instead: it wraps
-the model's own objects (each body's kinematics, material calls, stress-to-force step, bulk
+the model's own objects (each force path's kinematics, material calls, stress-to-force step, bulk
 viscosity and scatter, each contact's force) for the run and unwraps them afterwards, so the
 code that runs is the code that is timed (a wrapper costs two ``perf_counter`` calls).
 
@@ -72,14 +72,15 @@ def loop_breakdown(model, integrator, state, increments: int, dt: float) -> dict
     runs = []
     for length in (increments, 2 * increments):
         clock = StageClock()
-        for body in model.bodies:
-            clock.wrap(body, "internal_force", "bodies")
-            clock.wrap(body, "_kinematics", "body_kinematics")
-            clock.wrap(body.material, "first_piola_kirchhoff", "body_material")
-            clock.wrap(body.material, "stress_and_modulus", "body_material")
-            clock.wrap(body, "_forces", "body_forces")
-            clock.wrap(body, "_bulk_viscous", "body_bulk_viscosity")
-            clock.wrap(body.scatter, "vector", "body_scatter")
+        for group in model.force_groups:      # the bodies that share a force path, at once
+            clock.wrap(group, "internal_force", "bodies")
+            clock.wrap(group.path, "kinematics", "body_kinematics")
+            for section in group.path.sections:
+                clock.wrap(section.material, "first_piola_kirchhoff", "body_material")
+                clock.wrap(section.material, "stress_and_modulus", "body_material")
+            clock.wrap(group.path, "forces", "body_forces")
+            clock.wrap(group.path, "_bulk_viscous", "body_bulk_viscosity")
+            clock.wrap(group.path.scatter, "vector", "body_scatter")
         for contact in model.contacts:
             clock.wrap(contact, "force", "contact")
         try:

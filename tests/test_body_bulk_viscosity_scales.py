@@ -118,7 +118,7 @@ def test_bulk_viscosity_acts_when_any_node_moves_and_not_at_rest():
         v = np.zeros((mesh.n_points, 2))
         if node is not None:
             v[node] = (0.1, -0.5)
-        v_t = v.reshape(-1)[body._gather_index]
+        v_t = body.force_path.gather(v)
         assert (v_t.flat[0] != 0.0) == (node == first_node)
         _, trial = body.internal_force(u, v, 1e-5, body.initial_state())
         assert (trial.bulk_viscosity_power > 0.0) == expect_moving

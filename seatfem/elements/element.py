@@ -48,6 +48,30 @@ class Element:
     def __repr__(self) -> str:
         return f"{type(self).__name__}()"
 
+    def __eq__(self, other) -> bool:
+        """Same class with the same settings and rules (arrays compared by value).
+
+        >>> from seatfem.elements import Quad4R
+        >>> Quad4R() == Quad4R(), Quad4R() == Quad4R(coefficient=0.1)
+        (True, False)
+        """
+        if type(other) is not type(self):
+            return NotImplemented
+        mine, theirs = vars(self), vars(other)
+        return mine.keys() == theirs.keys() and all(_equal(mine[k], theirs[k]) for k in mine)
+
+    def __hash__(self) -> int:
+        return hash((type(self), repr(self)))      # repr names the settings
+
+
+def _equal(a, b) -> bool:
+    """``a == b`` for settings: arrays by value, tuples item by item."""
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return np.array_equal(a, b)
+    if isinstance(a, tuple) and isinstance(b, tuple):
+        return len(a) == len(b) and all(_equal(x, y) for x, y in zip(a, b))
+    return a == b
+
 
 def _points(xi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Split ``xi (n, 2)`` into its two coordinate columns ``(n,)``, ``(n,)``."""

@@ -8,9 +8,11 @@ a mesh simply add. Per element ``e`` and quadrature point ``q`` (see :mod:`.kine
     K_(ai)(bk) = Σ_q ∇₀N_aJ A_iJkL ∇₀N_bL dV,  A = ∂P/∂F   (material + geometric stiffness)
 
 plus, for ``Quad4R``, the hourglass forces of :mod:`.hourglass`, and, when the body moves, the
-bulk viscosity of :mod:`.bulk_viscosity` (its kernels in :mod:`.bulk_viscosity_kernels`). Nodal
-sums go through a precomputed :class:`Scatter`; the force path keeps its arrays component-major,
-element index last (see :mod:`.element_kernels`), while the tangent is one batched product
+bulk viscosity of :mod:`.bulk_viscosity` (its kernels in :mod:`.bulk_viscosity_kernels`). The
+force path is the body's :class:`~seatfem.model.force_path.ForcePath` (of one section; a model
+joins those of bodies that can share one), which keeps its arrays component-major, element
+index last (see :mod:`.element_kernels`), and sums nodal forces through a precomputed
+:class:`~seatfem.model.scatter.Scatter`; the tangent is one batched product
 ``K_e = Σ_q dV Bᵀ A B``.
 The lumped mass is HRZ (diagonal of the consistent mass, scaled per element to its mass
 ``ρ A_e t``), so it sums to ``ρ · A · thickness`` and stays positive for quadratic elements.
@@ -34,19 +36,12 @@ from seatfem.errors import InputError, check_range
 from seatfem.materials.blocks import state_as
 from seatfem.model.body_state import BodyState
 from seatfem.model.bulk_viscosity import BulkViscosity
-from seatfem.model.bulk_viscosity_kernels import (add_pressure_stress, damping_matrices,
-                                                  volumetric_rate)
+from seatfem.model.force_path import ForcePath, Section
 from seatfem.model.hourglass import HourglassControl
-from seatfem.model.element_kernels import (component_major, corner_areas, element_major,
-                                           force_path_dtype, gather, gather_index, nodal_forces,
-                                           nodal_gradient, plane_strain_identity,
-                                           weighted_stress)
-from seatfem.model.kinematics import (check_orientation, gradient_operator, hrz_mass, inv2,
-                                      reference_geometry)
-from seatfem.model.scatter import Scatter
-from seatfem.model.time_step import (eigenvalue_time_steps, element_lengths, quad_time_steps,
+from seatfem.model.element_kernels import force_path_dtype
+from seatfem.model.kinematics import gradient_operator, hrz_mass, inv2, reference_geometry
+from seatfem.model.time_step import (eigenvalue_time_steps, quad_time_steps,
                                      triangle_time_steps, viscous_reduction)
-
 
 class Body:
     """Mesh block + element + material → internal force, tangent, mass, stable step.
@@ -91,26 +86,19 @@ class Body:
         geometry = reference_geometry(self.reference, element.shape_gradients(rule[0]), rule[1],
                                       self.thickness, first_element=self.first_element, part=part)
         self.gradients, self.volumes = geometry.gradients, geometry.volumes
-        self._areas = self.volumes.sum(axis=1) / self.thickness          # reference A_e (n_el,)
-        # component-major copies for the hot path (see element_kernels)
-        self._gather_index = gather_index(np.ascontiguousarray(self.cells.T))  # (2, n_en, n_el)
-        self._gradients_t, self._volumes_t, self._reference_t = (
-            component_major(a).astype(self.dtype, copy=False)           # (2, n_qp, n_en, n_el),
-            for a in (self.gradients, self.volumes, self.reference))     # (n_qp, n_el), (2, n_en, n_el)
-        self._operator = None                                             # B, built on first use
-        # work arrays of the force path, reused from call to call (they never leave the body)
-        n_qp, n_en = self.volumes.shape[1], self.cells.shape[1]
-        self._grad_buffer, self._rate_buffer, self._stress_buffer = (      # F then Ḟ, Ḟ, dV P
-            np.empty((2, 2, n_qp, self.n_elements), dtype=self.dtype) for _ in range(3))
-        self._F_buffer = plane_strain_identity(n_qp, self.n_elements, self.dtype)  # element-major F
-        self._force_buffer = np.empty((2, n_en, self.n_elements), dtype=self.dtype)  # element forces
-        self._zero_rate = np.zeros(len(self.cells), dtype=self.dtype)
-        self._bv_coefficients = (None, None)      # (c_d, L_e, their pressure coefficients)
-        self.scatter = Scatter(self.cells, self.n_points, self.dtype)
         self.density = float(material.density)
         self.element_mass = hrz_mass(element, self.reference, self.density, self.thickness,
                                      self.part)                           # (n_el, n_en)
         self.hourglass = self._hourglass() if isinstance(element, Quad4R) else None
+        self._operator = None                                             # B, built on first use
+        #: the explicit force path (F, stress, bulk viscosity, hourglass, nodal sum)
+        self.force_path = ForcePath(
+            element, (Section(material, slice(0, self.n_elements), part, self.first_element,
+                              self.density),),
+            self.cells, self.reference, self.gradients, self.volumes,
+            self.volumes.sum(axis=1) / self.thickness, self.hourglass, bulk_viscosity,
+            self.n_points, self.dtype)
+        self.scatter = self.force_path.scatter
 
     @property
     def n_elements(self) -> int:
@@ -120,96 +108,10 @@ class Body:
         b = self.gradients[:, 0]                                          # (n_el, 4, 2)
         m = self.material
         wave_speed = np.sqrt((m.bulk_modulus + 4.0 * m.shear_modulus / 3.0) / self.density)
-        return HourglassControl(self.element.hourglass_vectors(self.reference, b),
+        return HourglassControl.for_material(self.element.hourglass_vectors(self.reference, b),
                                 b, self.volumes[:, 0], self.element.hourglass,
                                 self.element.coefficient, m.shear_modulus, self.density,
                                 wave_speed, self.dtype)
-
-    # ----------------------------------------------------------------------------- kinematics
-    def _kinematics(self, u: np.ndarray):
-        """``u_t (2, n_en, n_el)``, ``F (n_el, n_qp, 3, 3)``, its in-plane block component-major
-        ``F2 (2, 2, n_qp, n_el)`` (a work array of the body: do not keep it) and ``J (n_qp,
-        n_el)``; NumericalFailure if an element is inverted."""
-        u_t = gather(u, self._gather_index, self.dtype)
-        F2 = nodal_gradient(self._gradients_t, u_t, out=self._grad_buffer)
-        F2[0, 0] += 1.0
-        F2[1, 1] += 1.0
-        J = F2[0, 0] * F2[1, 1] - F2[0, 1] * F2[1, 0]
-        if self.element.cell_type != "quad4":
-            check_orientation(J.T, self.first_element, self.part)
-        else:       # a quad's det J is linear in ξ and η: positive corners make it positive inside
-            corner = corner_areas(self._reference_t + u_t)
-            if not corner.min() > 0.0:                  # (NaN too) name what failed
-                check_orientation(J.T, self.first_element, self.part)
-                check_orientation(corner.T, self.first_element, self.part, "corner area")
-        return u_t, element_major(F2, out=self._F_buffer), F2, J
-
-    def _moving(self, v_t: np.ndarray | None) -> bool:
-        """Whether the bulk viscosity acts: it is on and some node of the body moves (a moving
-        body's first value is almost always nonzero, which answers without a pass over v)."""
-        if self.bulk_viscosity is None or v_t is None:
-            return False
-        return bool(v_t.flat[0]) or bool(v_t.any())
-
-    def _wave_speed(self, u_t, F, mat_state, state: BodyState, modulus=None
-                    ) -> tuple[np.ndarray, np.ndarray, int]:
-        """``c_d (n_qp, n_el)`` and ``L_e (n_el,)`` for the bulk viscosity and their age: the
-        state's, or freshly evaluated every ``wave_speed_interval`` calls (from ``modulus (n_el,
-        n_qp)``, the material's dilatational modulus at F, when the caller has it)."""
-        if not self.bulk_viscosity.scales_due(state.wave_speed, state.wave_speed_age):
-            return state.wave_speed, state.element_length, state.wave_speed_age + 1
-        if modulus is None:
-            modulus = self.material.dilatational_modulus(F, mat_state)
-        lengths = element_lengths(self.element.time_step_formula, self._reference_t + u_t,
-                                  self._areas)
-        return np.sqrt(modulus.T / self.density), lengths, 0
-
-    def _bulk_viscous(self, stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping,
-                      modulus=None):
-        """Add the bulk-viscous ``dV · P = dV · p cof F`` into ``stress_volume (2, 2, n_qp,
-        n_el)``; return the element-mean rate ``(n_el,)``, the power (W), with_damping the
-        element damping matrices, and the wave speed and length with their age (formulas in
-        :mod:`.bulk_viscosity_kernels`)."""
-        Fd = nodal_gradient(self._gradients_t, v_t, out=self._rate_buffer)   # Ḟ (2, 2, q, e)
-        rate = volumetric_rate(Fd, F2, J)                                  # (n_qp, n_el)
-        wave, length, age = self._wave_speed(u_t, F, mat_state, state, modulus)
-        bv = self.bulk_viscosity
-        if self._bv_coefficients[0] is not wave or self._bv_coefficients[1] is not length:
-            self._bv_coefficients = (wave, length) + bv.coefficients(self.density, wave, length)
-        pdV = bv.pressure_from(rate, *self._bv_coefficients[2:])
-        pdV *= self._volumes_t
-        add_pressure_stress(stress_volume, pdV, F2)
-        power = float(np.einsum("qe,qe,qe->", pdV, rate, J))   # no BLAS call on the hot path
-        C = None
-        if with_damping:
-            slope = bv.pressure_slope(rate, self.density, wave, length) * (J * self._volumes_t)
-            C = damping_matrices(self.gradients, F2, J, slope.T)
-        if rate.shape[0] == 1:                                           # one point: itself
-            mean_rate = rate[0]
-        else:
-            mean_rate = np.add.reduce(rate, axis=0)                      # mean over the points
-            mean_rate /= rate.shape[0]
-        return mean_rate, power, C, (wave, length, age)
-
-    def _forces(self, u_t, v_t, F, F2, J, P, mat_state, state, with_damping=False,
-                moving=False, modulus=None):
-        """Component-major element forces ``(2, n_en, n_el)`` (a work array of the body),
-        optional damping matrices ``(n_el, 2 n_en, 2 n_en)`` and the trial state; ``moving``
-        is :meth:`_moving`, ``modulus`` as in :meth:`_wave_speed`."""
-        stress_volume = weighted_stress(P, self._volumes_t, out=self._stress_buffer)  # (2, 2, q, e)
-        rate, power_bv, C = self._zero_rate, 0.0, None
-        scales = state.wave_speed, state.element_length, state.wave_speed_age
-        if moving:
-            rate, power_bv, C, scales = self._bulk_viscous(
-                stress_volume, u_t, v_t, F, F2, J, mat_state, state, with_damping, modulus)
-        fe = nodal_forces(stress_volume, self._gradients_t, out=self._force_buffer)
-        energy_hg = power_hg = 0.0
-        if self.hourglass is not None and self.hourglass.active:
-            _, energy_hg, power_hg = self.hourglass.force(u_t, v_t, add_to=fe)
-            if with_damping and self.hourglass.form == "viscous":
-                C = self.hourglass.matrix() if C is None else C + self.hourglass.matrix()
-        trial = BodyState(mat_state, rate, energy_hg, power_hg, power_bv, *scales)
-        return fe, C, trial
 
     # ----------------------------------------------------------------------------- interface
     def initial_state(self) -> BodyState:
@@ -224,16 +126,8 @@ class Body:
         A call that refreshes the bulk viscosity's wave speeds asks the material for the stress
         and the dilatational modulus together (:meth:`~seatfem.materials.Material.stress_and_modulus`:
         one kinematics and one principal response for both)."""
-        u_t, F, F2, J = self._kinematics(u)
-        v_t = None if v is None else gather(v, self._gather_index, self.dtype)
-        moving, modulus = self._moving(v_t), None
-        if moving and self.bulk_viscosity.scales_due(state.wave_speed, state.wave_speed_age):
-            P, mat_state, modulus = self.material.stress_and_modulus(F, state.material, dt)
-        else:
-            P, mat_state = self.material.first_piola_kirchhoff(F, state.material, dt)
-        fe, _, trial = self._forces(u_t, v_t, F, F2, J, P, mat_state, state, moving=moving,
-                                    modulus=modulus)
-        return self.scatter.vector(fe), trial
+        f, (trial,) = self.force_path.internal_force(u, v, dt, (state,))
+        return f, trial
 
     def tangent(self, u: np.ndarray, v: np.ndarray | None, dt: float, state: BodyState):
         """``(f_int (n_points, 2), K, C or None, trial_state)``; ``K = ∂f/∂u`` and ``C = ∂f/∂v``
@@ -245,11 +139,12 @@ class Body:
         if self.dtype != np.float64:
             raise InputError(f"dtype = {self.dtype.name} is not allowed for a tangent (body "
                              f"{self.part!r}): must be float64; float32 is for explicit runs only")
-        u_t, F, F2, J = self._kinematics(u)
-        v_t = None if v is None else gather(v, self._gather_index, self.dtype)
+        path = self.force_path
+        u_t, F, F2, J = path.kinematics(u)
+        v_t = path.gather(v)
         P, A, mat_state = self.material.stress_and_tangent(F, state.material, dt)
-        fe, Ce, trial = self._forces(u_t, v_t, F, F2, J, P, mat_state, state, with_damping=True,
-                                     moving=self._moving(v_t))
+        fe, Ce, (trial,) = path.forces(u_t, v_t, F, F2, J, (P,), (mat_state,), (state,),
+                                       with_damping=True, moving=path.moving(v_t))
         if self._operator is None:            # B and Bᵀ with (q, m) merged: (n_el, 4 n_qp, 2 n_en)
             B = gradient_operator(self.gradients)
             self._operator = (B, np.ascontiguousarray(np.swapaxes(
@@ -274,11 +169,11 @@ class Body:
     def element_time_steps(self, u: np.ndarray, state: BodyState) -> np.ndarray:
         """Stable central-difference step of each element ``(n_el,)`` in s (no safety factor),
         with the current dilatational speed and the bulk-viscosity reduction."""
-        u_t, F, _, J = self._kinematics(u)
+        u_t, F, _, J = self.force_path.kinematics(u)
         J = J.T
         modulus = self.material.dilatational_modulus(F, state.material).max(axis=1)
         wave = np.sqrt(modulus / self.density)
-        x_t = self._reference_t + u_t
+        x_t = self.force_path.reference_t + u_t
         formula = self.element.time_step_formula
         if formula == "quad4":
             dt = quad_time_steps(x_t, wave)
@@ -301,11 +196,11 @@ class Body:
 
     def deformation_gradient(self, u: np.ndarray) -> np.ndarray:
         """``F (n_el, n_qp, 3, 3)`` at the quadrature points (``F_zz = 1``)."""
-        return self._kinematics(u)[1].copy()        # the body's work array is reused next call
+        return self.force_path.kinematics(u)[1].copy()   # the path's work array is reused next call
 
     def cauchy_stress(self, u: np.ndarray, state: BodyState) -> np.ndarray:
         """Cauchy stress ``(n_el, n_qp, 3, 3)`` in Pa at the quadrature points."""
-        _, F, _, _ = self._kinematics(u)
+        _, F, _, _ = self.force_path.kinematics(u)
         return self.material.cauchy_stress(F, state.material)
 
     def von_mises(self, u: np.ndarray, state: BodyState) -> np.ndarray:

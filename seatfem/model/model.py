@@ -23,6 +23,7 @@ from seatfem.errors import InputError
 from seatfem.integrators.system import Prescribed
 from seatfem.model.boundary import Dirichlet, NodalLoad, RigidDirichlet, RigidLoad
 from seatfem.model.dofs import DofMap
+from seatfem.model.joined_bodies import join_bodies
 
 
 @dataclass(frozen=True)
@@ -65,6 +66,8 @@ class Model:
             raise InputError("bodies: a model needs at least one deformable body")
         self.mesh = mesh
         self.bodies = tuple(bodies)
+        #: the bodies' groups for explicit force calls (:mod:`~seatfem.model.joined_bodies`)
+        self.force_groups = join_bodies(self.bodies)
         self.rigid_bodies = tuple(rigid_bodies)
         self.contacts = tuple(contacts)
         self.gravity = np.asarray(gravity, dtype=float)
@@ -158,24 +161,27 @@ class Model:
     def _nodal_forces(self, q, qdot, dt, state, with_tangent: bool):
         u = self.dofs.nodal(q)
         v = self.dofs.nodal_velocity(q, qdot)
-        f = None                 # the first body's forces (a fresh array) start the sum
+        parts = []               # (nodal forces, [(body index, trial state)]) of each call
         K = C = None
-        body_states, contact_states = [], []
-        for body, s in zip(self.bodies, state.bodies):
-            if with_tangent:
+        if with_tangent:
+            for i, (body, s) in enumerate(zip(self.bodies, state.bodies)):
                 fb, Kb, Cb, s = body.tangent(u, v, dt, s)
                 K = Kb if K is None else K + Kb
                 if Cb is not None:
                     C = Cb if C is None else C + Cb
-            else:
-                fb, s = body.internal_force(u, v, dt, s)
-            if f is None:
-                f = fb
-            else:
+                parts.append((fb, [(i, s)]))
+        else:                    # explicit calls: the bodies that share a force path at once
+            for group in self.force_groups:
+                fb, trials = group.internal_force(u, v, dt, [state.bodies[i] for i in group.members])
+                parts.append((fb, zip(group.members, trials)))
+        f = parts[0][0]          # the first forces (a fresh array) start the sum
+        body_states: list = [None] * len(self.bodies)
+        for k, (fb, trials) in enumerate(parts):
+            if k:
                 f += fb
-            body_states.append(s)
-        if f is None:
-            f = np.zeros_like(u)
+            for i, trial in trials:
+                body_states[i] = trial
+        contact_states = []
         x = self.points + u
         for contact, s in zip(self.contacts, state.contacts):
             if with_tangent:
