@@ -69,7 +69,9 @@ class SegmentSearch:
         xt = np.ascontiguousarray(x).reshape(-1).take(self._tracked_dofs)   # (2, n_tracked)
         if self._x_at_search is not None:
             mx, my = xt[0] - self._x_at_search[0], xt[1] - self._x_at_search[1]
-            if (mx * mx + my * my <= self.reuse_distance ** 2).all():
+            moved = mx * mx
+            moved += my * my
+            if moved.max() <= self.reuse_distance ** 2:          # (a NaN searches again)
                 return self._candidates
         self._candidates = self._search(x)
         self._x_at_search = xt

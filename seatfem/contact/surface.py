@@ -100,10 +100,10 @@ class MasterSurface:
         cumulative = np.empty(self.n_segments + 1)
         cumulative[0] = 0.0
         if self._one_ordered_chain:           # a side set in chain order: s = Σ of the lengths
-            np.cumsum(length, out=cumulative[1:])
+            np.add.accumulate(length, out=cumulative[1:])   # (np.cumsum's wrapper costs more)
             s_start = cumulative[:-1]
         else:
-            np.cumsum(length[self.order], out=cumulative[1:])
+            np.add.accumulate(length[self.order], out=cumulative[1:])
             s_start = (cumulative[:-1] - cumulative[self._chain_head])[self._rank]
         return length, s_start
 

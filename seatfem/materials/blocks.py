@@ -57,8 +57,18 @@ def component_major_zeros(points: tuple[int, ...], components: tuple[int, ...],
     >>> P.shape, P[:, 0, 1].flags.c_contiguous
     ((5, 3, 3), True)
     """
+    return _component_major(np.zeros, points, components, dtype)
+
+
+def component_major_empty(points: tuple[int, ...], components: tuple[int, ...],
+                          dtype=np.float64) -> np.ndarray:
+    """:func:`component_major_zeros` uninitialised: for a kernel that writes every entry."""
+    return _component_major(np.empty, points, components, dtype)
+
+
+def _component_major(make, points, components, dtype) -> np.ndarray:
     c, p = len(components), len(points)
-    storage = np.zeros(tuple(components) + tuple(points), dtype=dtype)
+    storage = make(tuple(components) + tuple(points), dtype=dtype)
     return storage.transpose(tuple(range(c, c + p)) + tuple(range(c)))   # (np.moveaxis is slower)
 
 

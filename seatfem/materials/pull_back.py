@@ -15,13 +15,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from seatfem.materials.blocks import component_major_zeros
+from seatfem.materials.blocks import component_major_empty, component_major_zeros
 from seatfem.materials.principal import PrincipalResponse
 
 #: order of the six components of the symmetric tensors kept in the state
 VOIGT = ((0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2))
 #: how many of them plane strain can make nonzero (xx, yy, zz, xy; yz = xz = 0)
 PLANE_COMPONENTS = 4
+#: the entries of a plane-strain P that are 0
+_OUT_OF_PLANE = ((0, 2), (1, 2), (2, 0), (2, 1))
 
 
 def to_voigt(S: np.ndarray) -> np.ndarray:
@@ -35,15 +37,6 @@ def from_voigt(v: np.ndarray) -> np.ndarray:
     for k, (i, j) in enumerate(VOIGT):
         S[..., i, j] = S[..., j, i] = v[..., k]
     return S
-
-
-def _zeros(points, components, out, dtype):
-    """Zeros ``points + components`` of ``dtype`` (component-major, see :mod:`.blocks`), or
-    ``out`` zeroed."""
-    if out is None:
-        return component_major_zeros(points, components, dtype)
-    out.fill(0.0)
-    return out
 
 
 def plane_voigt(points, out, dtype) -> np.ndarray:
@@ -126,7 +119,9 @@ def push_forward(kin, S: np.ndarray, out=None) -> np.ndarray:
         return P if out is None else out
     a, b, c, d = kin.a, kin.b, kin.c, kin.d
     xx, yy, zz, xy = S[..., 0], S[..., 1], S[..., 2], S[..., 3]
-    P = _zeros(np.shape(kin.J), (3, 3), out, kin.J.dtype)
+    P = component_major_empty(np.shape(kin.J), (3, 3), kin.J.dtype) if out is None else out
+    for i, j in _OUT_OF_PLANE:                             # the entries plane strain leaves 0
+        P[..., i, j] = 0.0
     for (i, j), (f1, s1, f2, s2) in zip(((0, 0), (0, 1), (1, 0), (1, 1)),
                                          ((a, xx, b, xy), (a, xy, b, yy), (c, xx, d, xy), (c, xy, d, yy))):
         column = P[..., i, j]                              # P_ij = F_i1 S_1j + F_i2 S_2j
