@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from seatfem.materials.blocks import component_major_empty, component_major_zeros
+from seatfem.materials.blocks import component_major_empty
 from seatfem.materials.principal import PrincipalResponse
 
 #: order of the six components of the symmetric tensors kept in the state
@@ -40,11 +40,11 @@ def from_voigt(v: np.ndarray) -> np.ndarray:
 
 
 def plane_voigt(points, out, dtype) -> np.ndarray:
-    """A component-major ``points + (6,)`` array for a plane-strain result: fresh zeros, or
-    ``out`` with its out-of-plane shears (yz, xz) zeroed; the first :data:`PLANE_COMPONENTS`
-    are for the caller to write."""
+    """A component-major ``points + (6,)`` array for a plane-strain result (``out``, or a fresh
+    one) with its out-of-plane shears (yz, xz) zeroed; the first :data:`PLANE_COMPONENTS` are
+    for the caller to write."""
     if out is None:
-        return component_major_zeros(points, (6,), dtype)
+        out = component_major_empty(points, (6,), dtype)
     out[..., PLANE_COMPONENTS:] = 0.0
     return out
 
