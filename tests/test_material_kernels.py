@@ -171,3 +171,19 @@ def test_in_plane_flag_follows_the_history():
     assert not state.in_plane
     _, state = material.first_piola_kirchhoff(_plane_F(10, 9), state, 1e-3)
     assert not state.in_plane and np.count_nonzero(state.arms[0][..., 4:])
+
+
+@pytest.mark.parametrize("make", [saf6060, muscle])
+def test_plane_outputs_start_uninitialised_and_have_exact_zeros_out_of_plane(make):
+    """The plane-strain P and S₀ are written into uninitialised arrays: the entries plane strain
+    leaves 0 are zeroed explicitly. Memory filled with NaN and freed just before the call (which
+    the allocator usually hands back) must not show through."""
+    material, F = make(), _plane_F(300, 11)
+    for _ in range(3):
+        junk = np.full(300 * 9 * 4, np.nan)
+        del junk
+        P, state = material.first_piola_kirchhoff(F, None, 1e-3)
+        assert np.isfinite(P).all() and np.isfinite(state.instantaneous).all()
+        for i, j in ((0, 2), (1, 2), (2, 0), (2, 1)):
+            assert not np.any(P[..., i, j])
+        assert not np.any(state.instantaneous[..., 4:])
