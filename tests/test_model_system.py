@@ -143,6 +143,25 @@ def test_gravity_and_loads():
     assert f[1:8:2].sum() + f[9] == pytest.approx(-9.81 * model.total_mass())
 
 
+def test_external_force_is_kept_while_the_load_values_are_unchanged():
+    """Constant loads give the same read-only array back; a load that changes gives a new
+    array with its new value, and the old one is left as it was."""
+    model, body, rigid = square_with_rigid_triangle()
+    model = Model(model.mesh, [body], rigid_bodies=[rigid],
+                  loads=[NodalLoad([1, 2], 0, 3.0, Harmonic(1.0, 1.0)), RigidLoad(rigid, 2, 5.0)])
+    q = np.zeros(model.n_dof)
+    first = model.external_force(q, 0.25)                # sin(2π · 0.25) = 1: the peak
+    again = model.external_force(q, 0.25)
+    assert again is first and not first.flags.writeable
+    later = model.external_force(q, 0.5)                 # sin(π) ≈ 0
+    assert later is not first and later[2] == pytest.approx(0.0, abs=1e-12)
+    assert first[2] == pytest.approx(3.0)
+    with pytest.raises(ValueError):
+        first[2] = 0.0
+    steady = Model(model.mesh, [body], rigid_bodies=[rigid], loads=[RigidLoad(rigid, 2, 5.0)])
+    assert steady.external_force(q, 0.1) is steady.external_force(q, 7.0)
+
+
 def test_prescribed_values_rates_and_last_condition_wins():
     model, body, rigid = square_with_rigid_triangle()
     drive = Harmonic(0.003, 20.0, start_time=1.0)

@@ -98,6 +98,7 @@ class Model:
         self._dirichlet = [self._dirichlet_dofs(bc) for bc in dirichlet]
         self._prescribed_dofs, self._prescribed_owner = self._index_prescribed()
         self._loads = [self._load_dofs(load) for load in loads]
+        self._last_external = (None, None)          # (load values, f_ext) of the last call
 
     # -- set-up -------------------------------------------------------------------------
     def _rigid_index(self, body) -> int:
@@ -215,10 +216,16 @@ class Model:
         return f
 
     def external_force(self, q, t):
-        f = self._weight.copy()
-        for dofs, magnitude, amplitude in self._loads:
-            np.add.at(f, dofs, magnitude * amplitude.value(t))
-        return f
+        """Weight plus the loads at ``t``, ``(n_dof,)``, read-only: a call whose loads have the
+        values of the last call's (constant amplitudes) returns that call's array."""
+        scales = tuple(magnitude * amplitude.value(t) for _, magnitude, amplitude in self._loads)
+        if self._last_external[0] != scales:
+            f = self._weight.copy()
+            for (dofs, _, _), scale in zip(self._loads, scales):
+                np.add.at(f, dofs, scale)
+            f.flags.writeable = False
+            self._last_external = (scales, f)
+        return self._last_external[1]
 
     def _index_prescribed(self) -> tuple[np.ndarray, np.ndarray]:
         """Prescribed dofs (sorted, unique) and the condition that sets each; the later wins."""
