@@ -8,7 +8,10 @@ first overlap pushes the surfaces apart until the load's wave has crossed the ti
 3 ms, which is more than 100 increments at 100k elements), then times runs
 of ``--increments`` and of twice as many increments of ``CentralDifference`` (stable step
 re-estimated every 100 increments): their difference is the cost of that many increments
-without the start-up of a run. It reports µs per element-cycle; a least-squares fit of
+without the start-up of a run. All sizes are built and settled first, and their samples then
+alternate (the first of each size, then the second of each, …), so that a change of the
+machine's speed during the bench moves every size alike. It reports µs per element-cycle
+(median, and the range of the samples); a least-squares fit of
 ``log(time per increment)`` on ``log(n_elements)`` gives the growth exponent, and a
 straight-line fit ``time = a + b · n`` separates the fixed cost of an increment from the cost
 per element. Beside the wall time it reports the process CPU time of the same runs
@@ -212,23 +215,45 @@ def settled_model(n_elements: int, dtype=np.float64):
     return model, cd, start, settle_into_contact(model, cd, start, dt), dt
 
 
-def run(n_elements: int, increments: int, repeats: int, dtype=np.float64) -> dict[str, float]:
-    model, cd, start, settled, dt = settled_model(n_elements, dtype)
+def sample(model, cd, settled, dt: float, increments: int):
+    """One timing sample from ``settled``: runs of ``increments`` and of twice as many
+    increments (their difference removes a run's start-up). Returns seconds per increment
+    (wall, process CPU), the integrator's own share and the stable-step estimates' (s per
+    increment), and the longer run's end state."""
+    t0, c0 = time.perf_counter(), time.process_time()
+    short = cd.advance(model, settled, settled.time + increments * dt)
+    t1, c1 = time.perf_counter(), time.process_time()
+    timed = TimedSystem(model)
+    end = cd.advance(timed, settled, settled.time + 2 * increments * dt)
+    t2, c2 = time.perf_counter(), time.process_time()
+    extra = (end.increment - settled.increment) - (short.increment - settled.increment)
+    n_inc = end.increment - settled.increment
+    share = {"integrator": ((t2 - t1) - sum(timed.seconds.values())) / n_inc,
+             "stable_step_estimate": timed.seconds["stable_time_step"] / n_inc}
+    return ((t2 - t1) - (t1 - t0)) / extra, ((c2 - c1) - (c1 - c0)) / extra, share, end
+
+
+def measure(sizes, increments: int, repeats: int, dtype=np.float64) -> list[dict[str, float]]:
+    """:func:`figures` of each of ``sizes`` (element counts). Every model is built and settled
+    first, and the timing samples then alternate between the sizes (the first sample of each,
+    then the second of each, …): a change of the machine's speed during the bench, which here
+    reaches tens of percent within minutes, then moves every size alike instead of one."""
+    prepared = [settled_model(n, dtype) for n in sizes]
+    samples = [[] for _ in sizes]
+    for _ in range(repeats):
+        for taken, (model, cd, _, settled, dt) in zip(samples, prepared):
+            taken.append(sample(model, cd, settled, dt, increments))
+    return [figures(p, taken, increments, repeats) for p, taken in zip(prepared, samples)]
+
+
+def figures(prepared, taken, increments: int, repeats: int) -> dict[str, float]:
+    """The figures of one size from its :func:`settled_model` ``prepared`` and its timing
+    samples ``taken`` (:func:`sample`): the median cost per increment and element-cycle, its
+    range over the samples, the breakdowns and the bulk-viscosity scales' drift."""
+    model, cd, start, settled, dt = prepared
     n_el = sum(b.n_elements for b in model.bodies)
-    samples, cpu_samples, shares = [], [], []
-    for _ in range(repeats):   # the difference of two run lengths removes the start-up cost
-        t0, c0 = time.perf_counter(), time.process_time()
-        short = cd.advance(model, settled, settled.time + increments * dt)
-        t1, c1 = time.perf_counter(), time.process_time()
-        timed = TimedSystem(model)
-        end = cd.advance(timed, settled, settled.time + 2 * increments * dt)
-        t2, c2 = time.perf_counter(), time.process_time()
-        extra = (end.increment - settled.increment) - (short.increment - settled.increment)
-        samples.append(((t2 - t1) - (t1 - t0)) / extra)
-        cpu_samples.append(((c2 - c1) - (c1 - c0)) / extra)
-        n_inc = end.increment - settled.increment
-        shares.append({"integrator": ((t2 - t1) - sum(timed.seconds.values())) / n_inc,
-                       "stable_step_estimate": timed.seconds["stable_time_step"] / n_inc})
+    samples, cpu_samples, shares, ends = zip(*taken)
+    end = ends[-1]
     per_increment = float(np.median(samples))
     loop = loop_breakdown(model, cd, settled, 2 * increments, dt)
     parts = breakdown(model, end, 3 * repeats)
@@ -245,17 +270,18 @@ def run(n_elements: int, increments: int, repeats: int, dtype=np.float64) -> dic
     drift = max(scale_drift(b, u_old, bs)
                 for b, bs in zip(model.bodies, oldest.system_state.bodies))
     cpu_per_increment = float(np.median(cpu_samples))
-    figures = {"n_elements": n_el, "s_per_increment": per_increment,
-               "us_per_element_cycle": 1e6 * per_increment / n_el,
-               "cpu_us_per_element_cycle": 1e6 * cpu_per_increment / n_el,
-               "slave_nodes_in_contact": in_contact,
-               "slave_nodes": int(model.contacts[0].slave_nodes.size),
-               "settle_increments": settled.increment - start.increment,
-               "settle_time_s": settled.time - start.time, "stable_step_s": dt / 0.9,
-               "bulk_viscosity_scale_drift": drift}
-    figures.update({f"{k}_us_per_element": 1e6 * t / n_el for k, t in parts.items()})
-    figures.update({f"loop_{k}_us_per_element": 1e6 * t / n_el for k, t in loop.items()})
-    return figures
+    row = {"n_elements": n_el, "s_per_increment": per_increment,
+           "us_per_element_cycle": 1e6 * per_increment / n_el,
+           "us_per_element_cycle_range": [1e6 * min(samples) / n_el, 1e6 * max(samples) / n_el],
+           "cpu_us_per_element_cycle": 1e6 * cpu_per_increment / n_el,
+           "slave_nodes_in_contact": in_contact,
+           "slave_nodes": int(model.contacts[0].slave_nodes.size),
+           "settle_increments": settled.increment - start.increment,
+           "settle_time_s": settled.time - start.time, "stable_step_s": dt / 0.9,
+           "bulk_viscosity_scale_drift": drift}
+    row.update({f"{k}_us_per_element": 1e6 * t / n_el for k, t in parts.items()})
+    row.update({f"loop_{k}_us_per_element": 1e6 * t / n_el for k, t in loop.items()})
+    return row
 
 
 def main() -> None:
@@ -271,10 +297,11 @@ def main() -> None:
         from material_throughput import tune_malloc   # the bench folder is on sys.path
         tune_malloc()
     dtype = np.dtype(args.dtype)
-    rows = [run(int(n), args.increments, args.repeats, dtype) for n in args.elements.split(",")]
+    rows = measure([int(n) for n in args.elements.split(",")], args.increments, args.repeats, dtype)
     for r in rows:
+        low, high = r["us_per_element_cycle_range"]
         print(f"{r['n_elements']:7d} elements: {r['us_per_element_cycle']:.3f} µs/element-cycle "
-              f"(process CPU time {r['cpu_us_per_element_cycle']:.3f}) "
+              f"(samples {low:.3f}–{high:.3f}; process CPU time {r['cpu_us_per_element_cycle']:.3f}) "
               f"({1e3 * r['s_per_increment']:.2f} ms/increment, {r['slave_nodes_in_contact']} of "
               f"{r['slave_nodes']} slaves in contact after {r['settle_increments']} settling "
               f"increments) | material {r['material_us_per_element']:.3f}, body rest "
