@@ -108,10 +108,10 @@ class Body:
         b = self.gradients[:, 0]                                          # (n_el, 4, 2)
         m = self.material
         wave_speed = np.sqrt((m.bulk_modulus + 4.0 * m.shear_modulus / 3.0) / self.density)
-        return HourglassControl.for_material(self.element.hourglass_vectors(self.reference, b),
-                                b, self.volumes[:, 0], self.element.hourglass,
-                                self.element.coefficient, m.shear_modulus, self.density,
-                                wave_speed, self.dtype)
+        return HourglassControl.for_material(
+            self.element.hourglass_vectors(self.reference, b), b, self.volumes[:, 0],
+            self.element.hourglass, self.element.coefficient, m.shear_modulus, self.density,
+            wave_speed, self.dtype)
 
     # ----------------------------------------------------------------------------- interface
     def initial_state(self) -> BodyState:
