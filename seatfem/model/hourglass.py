@@ -87,8 +87,9 @@ class HourglassControl:
         q = self.amplitudes(u_t if stiff else v_t)
         Q = self.kappa * q                                                 # (2, n_el)
         f += self._gamma_t[None] * Q[:, None]                            # f_ai += Q_i γ_a
-        work = tuple(float(np.einsum("ie,ie->", Q[:, s], q[:, s]))     # (einsum: no BLAS call)
-                     for s in parts)
+        # Σ κ_e q_ie q_ie with three operands: einsum's own loop (with two, "ie,ie->" becomes a
+        # BLAS dot, which OpenBLAS threads from 10k values on)
+        work = tuple(float(np.einsum("e,ie,ie->", self.kappa[s], q[:, s], q[:, s])) for s in parts)
         return (f, tuple(0.5 * w for w in work), zeros) if stiff else (f, zeros, work)
 
     def matrix(self) -> np.ndarray:
