@@ -1,7 +1,7 @@
 """Bodies that share one force path: each body's forces and trial state are those of its own
 path, bit for bit where the bodies share no node; groups form only where the paths match."""
 
-from dataclasses import fields, replace
+from dataclasses import fields
 
 import numpy as np
 import pytest
@@ -146,4 +146,4 @@ def test_model_forces_are_those_of_its_bodies():
     fc, _ = model.contacts[0].force(model.points + u, 1e-4, state.contacts[0])
     np.testing.assert_array_equal(f, (own[0][0] + own[1][0] - fc).ravel())
     for a, (_, b) in zip(trial.bodies, own):
-        assert_states_equal(a, replace(b))
+        assert_states_equal(a, b)

@@ -23,7 +23,7 @@ and views of the path's per-element arrays (volumetric rate, wave speed, element
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Sequence
+from typing import Any, NamedTuple, Sequence
 
 import numpy as np
 
@@ -64,6 +64,17 @@ class Section:
         return self.elements.stop - self.elements.start
 
 
+class _ScalesInUse(NamedTuple):
+    """The bulk viscosity's scales a path used last: each section's ``(c_d, L_e)`` (the arrays
+    its state keeps), the joined ``c_d (n_qp, n_el)`` and ``L_e (n_el,)``, and their two
+    coefficients (kept while the states keep those scales)."""
+
+    per_section: tuple
+    wave: np.ndarray
+    length: np.ndarray
+    coefficients: tuple
+
+
 class ForcePath:
     """Internal forces of a block of cells of one element type, by sections of one material.
 
@@ -94,10 +105,7 @@ class ForcePath:
         self._gradients_t, self._volumes_t, self.reference_t = (
             component_major(a).astype(dtype, copy=False)               # (2, n_qp, n_en, n_el),
             for a in (gradients, volumes, reference))                   # (n_qp, n_el), (2, n_en, n_el)
-        single = len(self.sections) == 1
-        # ρ for the bulk viscosity's damping (tangent): a float, or per element
-        self._density = self.sections[0].density if single else np.concatenate(
-            [np.full(s.n_elements, s.density) for s in self.sections])
+        self._parts = [s.elements for s in self.sections]             # for the hourglass sums
         # work arrays, reused from call to call (they never leave the path)
         n_qp, n_en = volumes.shape[1], cells.shape[1]
         self._grad_buffer, self._rate_buffer, self._stress_buffer = (      # F then Ḟ, Ḟ, dV P
@@ -105,9 +113,7 @@ class ForcePath:
         self._F_buffer = plane_strain_identity(n_qp, self.n_elements, dtype)  # element-major F
         self._force_buffer = np.empty((2, n_en, self.n_elements), dtype=dtype)
         self._zero_rate = np.zeros(self.n_elements, dtype=dtype)
-        # the bulk viscosity's scales in use: (each section's (c_d, L_e), the joined (c_d, L_e),
-        # their two coefficients), kept while the states keep those scales
-        self._bv_coefficients = (None,)
+        self._scales_in_use: _ScalesInUse | None = None
         self.scatter = Scatter(cells, n_points, dtype)
 
     @classmethod
@@ -225,7 +231,7 @@ class ForcePath:
         energy_hg = power_hg = (0.0,) * n
         if self.hourglass is not None and self.hourglass.active:
             _, energy_hg, power_hg = self.hourglass.force(
-                u_t, v_t, add_to=fe, parts=[s.elements for s in self.sections])
+                u_t, v_t, add_to=fe, parts=self._parts)
             if with_damping and self.hourglass.form == "viscous":
                 C = self.hourglass.matrix() if C is None else C + self.hourglass.matrix()
         trials = tuple(BodyState(m, self._share(rate, s), e, p, b, *scale) for s, m, e, p, b, scale
@@ -240,15 +246,14 @@ class ForcePath:
         first = states[0]
         if not self.bulk_viscosity.scales_due(first.wave_speed, first.wave_speed_age):
             kept = tuple((s.wave_speed, s.element_length) for s in states)
-            cached = self._bv_coefficients
-            if cached[0] is None or any(w is not cw or L is not cL for (w, L), (cw, cL)
-                                        in zip(kept, cached[0])):
+            used = self._scales_in_use
+            if used is None or any(w is not uw or L is not uL for (w, L), (uw, uL)
+                                   in zip(kept, used.per_section)):
                 wave = kept[0][0] if len(kept) == 1 else np.concatenate([w for w, _ in kept], axis=1)
                 length = kept[0][1] if len(kept) == 1 else np.concatenate([L for _, L in kept])
-                self._bv_coefficients = (kept, (wave, length)) + self._coefficients(wave, length)
+                used = self._use_scales(kept, wave, length)
             age = first.wave_speed_age + 1
-            return (*self._bv_coefficients[1], self._bv_coefficients[2:],
-                    [(w, L, age) for w, L in kept])
+            return used.wave, used.length, used.coefficients, [(w, L, age) for w, L in kept]
         wave = np.empty(self._volumes_t.shape, dtype=self.dtype)
         for k, s in enumerate(self.sections):
             modulus = (s.material.dilatational_modulus(self._share(F, s), material_states[k])
@@ -259,8 +264,14 @@ class ForcePath:
         length = element_lengths(self.element.time_step_formula, self.reference_t + u_t,
                                  self.areas)
         shares = tuple((self._share(wave, s, 1), self._share(length, s)) for s in self.sections)
-        self._bv_coefficients = (shares, (wave, length)) + self._coefficients(wave, length)
-        return wave, length, self._bv_coefficients[2:], [(w, L, 0) for w, L in shares]
+        used = self._use_scales(shares, wave, length)
+        return wave, length, used.coefficients, [(w, L, 0) for w, L in shares]
+
+    def _use_scales(self, per_section, wave, length) -> _ScalesInUse:
+        """Keep ``wave`` and ``length`` (joined) and their coefficients as the scales in use."""
+        self._scales_in_use = _ScalesInUse(per_section, wave, length,
+                                           self._coefficients(wave, length))
+        return self._scales_in_use
 
     def _coefficients(self, wave: np.ndarray, length: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """:meth:`~seatfem.model.bulk_viscosity.BulkViscosity.coefficients` of each section
@@ -294,7 +305,9 @@ class ForcePath:
                       for s in self.sections)              # (einsum: no BLAS call on the hot path)
         C = None
         if with_damping:
-            slope = bv.pressure_slope(rate, self._density, wave, length) * (J * self._volumes_t)
+            density = self.sections[0].density if len(self.sections) == 1 else np.concatenate(
+                [np.full(s.n_elements, s.density) for s in self.sections])     # ρ per element
+            slope = bv.pressure_slope(rate, density, wave, length) * (J * self._volumes_t)
             C = damping_matrices(self.gradients, F2, J, slope.T)
         if rate.shape[0] == 1:                                           # one point: itself
             mean_rate = rate[0]
