@@ -7,9 +7,9 @@ import pytest
 
 from seatfem.materials import (NeoHookean, SaintVenantKirchhoff, Viscoelastic, elastic15000,
                                muscle, muscle_polynomial, saf6060, saf6060_foam)
-from seatfem.materials.blocks import state_as
+from seatfem.materials.blocks import component_major_zeros, state_as
 from seatfem.materials.hyperelastic import kinematics
-from seatfem.materials.kinematics import PlaneStrainKinematics, expm1_over
+from seatfem.materials.kinematics import PlaneStrainKinematics, expm1_over, is_plane_strain
 from seatfem.materials.pull_back import plane_pull_back
 
 
@@ -36,6 +36,31 @@ def test_expm1_over_zero_and_scalars():
     d = np.array([0.0, 1e-12, 0.3])
     assert expm1_over(d, 2.0).tolist() == [2.0, expm1_over(1e-12, 2.0), np.expm1(0.6) / 0.3]
     assert float(expm1_over(0.0, 19.8)) == 19.8
+
+
+@pytest.mark.parametrize("dtype", [np.float64, np.float32])
+@pytest.mark.parametrize("component_major", [False, True])
+def test_plane_strain_is_recognised_by_its_exact_entries(dtype, component_major):
+    """Plane strain needs exact zeros in the four out-of-plane entries and F_zz = 1, whatever
+    the memory layout; any other value (a -0.0, a NaN, a tiny shear) sends F to the general
+    route, which gives the same stress."""
+    def batch():
+        F = component_major_zeros((5, 1), (3, 3), dtype) if component_major else \
+            np.zeros((5, 1, 3, 3), dtype=dtype)
+        F[..., 0, 0], F[..., 0, 1], F[..., 1, 1], F[..., 2, 2] = 1.1, 0.2, 0.9, 1.0
+        return F
+    assert is_plane_strain(batch())
+    for (i, j), value in [((0, 2), 1e-30), ((1, 2), -0.0), ((2, 0), np.nan), ((2, 1), 0.5),
+                          ((2, 2), 1.0 + 1e-6), ((2, 2), np.nan)]:
+        F = batch()
+        F[3, 0, i, j] = value
+        assert not is_plane_strain(F), ((i, j), value)
+    assert is_plane_strain(np.eye(3, dtype=int)) and not is_plane_strain(2 * np.eye(3, dtype=int))
+    F = batch()
+    F[2, 0, 1, 2] = -0.0                                     # general route, same stress
+    plane, general = (muscle_polynomial().first_piola_kirchhoff(G.astype(np.float64))[0]
+                      for G in (batch(), F))
+    assert np.allclose(general, plane, rtol=1e-12, atol=1e-9 * np.abs(plane).max())
 
 
 def test_one_plane_strain_F_gives_the_batch_values():
