@@ -99,10 +99,14 @@ def test_inverted_element_during_a_run_raises_numerical_failure():
 
 
 
-def test_nan_displacement_stops_at_the_element_that_has_it():
+@pytest.mark.parametrize("checked_before", [False, True])
+def test_nan_displacement_stops_at_the_element_that_has_it(checked_before):
+    """Also after a call whose corners were checked (the corner watch then compares with it)."""
     mesh = rectangle(1.0, 1.0, 2, 1)
     body = Body(mesh, "block", Quad4R(), saf6060_foam())
     u = np.zeros((mesh.n_points, 2))
+    if checked_before:
+        body.internal_force(u, None, 0.0, body.initial_state())
     only_in_second = int(np.setdiff1d(body.cells[1], body.cells[0])[0])
     u[only_in_second, 0] = np.nan
     with pytest.raises(NumericalFailure) as info:

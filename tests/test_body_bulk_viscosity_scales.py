@@ -109,8 +109,9 @@ def test_an_evaluating_call_asks_the_material_for_stress_and_modulus_at_once(mon
 
 
 def test_bulk_viscosity_acts_when_any_node_moves_and_not_at_rest():
-    """The moving test looks at the first gathered velocity first: a body whose first value is
-    zero but another node moves still gets its bulk-viscous pressure; zero velocity gets none."""
+    """The moving test looks at the first, last and middle gathered velocities first: a body
+    where those are zero but another node moves still gets its bulk-viscous pressure (the scan
+    of all values), and zero velocity gets none."""
     mesh, body, _ = setup(1)
     u = squeezed(mesh, 0.05)
     first_node = int(body.cells[0, 0])
@@ -120,6 +121,8 @@ def test_bulk_viscosity_acts_when_any_node_moves_and_not_at_rest():
             v[node] = (0.1, -0.5)
         v_t = body.force_path.gather(v)
         assert (v_t.flat[0] != 0.0) == (node == first_node)
+        if node is not None and node != first_node:        # found by the scan alone
+            assert v_t.flat[-1] == v_t.flat[v_t.size // 2] == 0.0
         _, trial = body.internal_force(u, v, 1e-5, body.initial_state())
         assert (trial.bulk_viscosity_power > 0.0) == expect_moving
         assert bool(np.any(trial.volumetric_rate != 0.0)) == expect_moving

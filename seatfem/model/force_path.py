@@ -31,6 +31,7 @@ from seatfem.model.body_state import BodyState
 from seatfem.model.bulk_viscosity import BulkViscosity
 from seatfem.model.bulk_viscosity_kernels import (add_pressure_stress, damping_matrices,
                                                   volumetric_rate)
+from seatfem.model.corner_watch import CornerWatch, longest_edge
 from seatfem.model.element_kernels import (component_major, corner_areas, element_major, gather,
                                            gather_index, nodal_forces, nodal_gradient,
                                            plane_strain_identity, weighted_stress)
@@ -114,6 +115,7 @@ class ForcePath:
         self._force_buffer = np.empty((2, n_en, self.n_elements), dtype=dtype)
         self._zero_rate = np.zeros(self.n_elements, dtype=dtype)
         self._scales_in_use: _ScalesInUse | None = None
+        self._corners = CornerWatch()                 # when the corner areas need a new look
         self.scatter = Scatter(cells, n_points, dtype)
 
     @classmethod
@@ -142,7 +144,9 @@ class ForcePath:
     def kinematics(self, u: np.ndarray):
         """``u_t (2, n_en, n_el)``, ``F (n_el, n_qp, 3, 3)``, its in-plane block component-major
         ``F2 (2, 2, n_qp, n_el)`` (work arrays of the path: do not keep them) and ``J (n_qp,
-        n_el)``; NumericalFailure naming the part and element if an element is inverted."""
+        n_el)``; NumericalFailure naming the part and element if an element is inverted (a
+        quadrilateral's corners are computed only where they may have turned since the last
+        look: :mod:`.corner_watch`)."""
         u_t = self.gather(u)
         F2 = nodal_gradient(self._gradients_t, u_t, out=self._grad_buffer)
         F2[0, 0] += 1.0
@@ -150,11 +154,14 @@ class ForcePath:
         J = F2[0, 0] * F2[1, 1] - F2[0, 1] * F2[1, 0]
         if self.element.cell_type != "quad4":
             self._check_positive(J, "det F")
-        else:       # a quad's det J is linear in ξ and η: positive corners make it positive inside
-            corner = corner_areas(self.reference_t + u_t)
-            if not corner.min() > 0.0:                  # (NaN too) name what failed
+        elif self._corners.may_have_turned(u):      # positive corners: det J > 0 inside a quad
+            x_t = self.reference_t + u_t
+            corner = corner_areas(x_t)
+            smallest = corner.min()
+            if not smallest > 0.0:                      # (NaN too) name what failed
                 self._check_positive(J, "det F")
                 self._check_positive(corner, "corner area")
+            self._corners.record(u, smallest, longest_edge(x_t))
         return u_t, element_major(F2, out=self._F_buffer), F2, J
 
     def _check_positive(self, values: np.ndarray, what: str) -> None:
@@ -165,11 +172,14 @@ class ForcePath:
             check_orientation(values.T[s.elements], s.first_element, s.part, what)
 
     def moving(self, v_t: np.ndarray | None) -> bool:
-        """Whether the bulk viscosity acts: it is on and some node moves (a moving block's first
-        value is almost always nonzero, which answers without a pass over v)."""
+        """Whether the bulk viscosity acts: it is on and some node moves. In a moving block the
+        first, middle or last value is almost always nonzero, which answers without a pass over
+        v (a held node can make one of them 0: the cushion's first element starts at its held
+        base)."""
         if self.bulk_viscosity is None or v_t is None:
             return False
-        return bool(v_t.flat[0]) or bool(v_t.any())
+        flat = v_t.flat
+        return bool(flat[0]) or bool(flat[-1]) or bool(flat[v_t.size // 2]) or bool(v_t.any())
 
     def in_step(self, states: Sequence[BodyState]) -> bool:
         """Whether the sections' states keep bulk-viscosity scales of one age (always, for
