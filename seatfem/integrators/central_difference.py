@@ -236,7 +236,10 @@ class CentralDifference:
             # energy balance (trapezoidal works)
             reaction_new = mass[p] * bc.a + f_int_new[p] - f_ext_new[p]
             w_int += 0.5 * (float(dq @ f_int) + float(dq @ f_int_new))
-            w_ext += 0.5 * (float(dq @ f_ext) + float(dq @ f_ext_new))
+            if f_ext_new is f_ext:                   # constant loads: ½(x + x) is x exactly
+                w_ext += float(dq @ f_ext)
+            else:
+                w_ext += 0.5 * (float(dq @ f_ext) + float(dq @ f_ext_new))
             w_reac += 0.5 * float(dq_p @ (reaction + reaction_new))
             if w_int < lowest:
                 lowest = w_int
