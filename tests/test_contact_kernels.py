@@ -1,11 +1,16 @@
 """Contact kernel verification problems, and properties of the search and the corners."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from seatfem.contact import SLIP, STICK, PenaltyContact
 from seatfem.contact.friction import pair_forces
 from seatfem.contact.kinematics import segment_pair, vertex_pair
+from seatfem.contact.state import ContactState
+from seatfem.contact.stick_transport import carried_stick_points
+from seatfem.contact.surface import MasterSurface
 from seatfem.verification import contact as problems
 from seatfem.verification.contact import arc_scene, flat_master
 
@@ -153,6 +158,22 @@ def test_stick_point_is_carried_across_segments():
     assert trial.segment[0] != state.segment[0]
     assert np.all(trial.status == STICK)
     np.testing.assert_allclose(-f[contact.slave_nodes, 0], contact.k_tangent * 2e-3, rtol=1e-9)
+
+
+def test_one_open_chain_carries_stick_points_as_the_general_route_does():
+    """A single open chain skips the wrap round and the change of chain; the stick points it
+    carries equal, bit for bit, those of the route for any surface."""
+    surface = MasterSurface(np.array([[0, 1], [1, 2], [2, 3], [3, 4]]))
+    general = MasterSurface(surface.edges)
+    general.one_open_chain = False
+    assert surface.one_open_chain
+    rng = np.random.default_rng(5)
+    lengths = 0.5 + rng.random(4)
+    state = replace(ContactState.empty(6, lengths, np.concatenate([[0.0], np.cumsum(lengths)[:-1]])),
+                    segment=np.array([0, 1, 2, 3, -1, 1]), stick_xi=rng.random(6))
+    j, seg, xi = np.arange(6), np.array([1, 0, 3, 3, 2, 2]), rng.random(6)
+    fast, slow = (carried_stick_points(s, state, j, seg, xi) for s in (surface, general))
+    assert np.array_equal(fast, slow) and not np.array_equal(fast, state.stick_xi)
 
 
 def test_frictionless_new_contact_tangent_has_no_stick_stiffness():

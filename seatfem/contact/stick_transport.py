@@ -38,14 +38,17 @@ def carried_stick_points(surface: MasterSurface, state: ContactState, j: np.ndar
     >>> carried_stick_points(surface, state, np.array([0]), np.array([1]), np.array([0.1]))
     array([-0.125])
     """
-    old = state.segment[j]
-    stick = np.where(old < 0, xi, state.stick_xi[j])
+    old, old_xi = state.segment[j], state.stick_xi[j]
+    stick = np.where(old < 0, xi, old_xi)
     moved = (old >= 0) & (old != seg)
     if not np.count_nonzero(moved):
         return stick
     lengths, arc = state.master_length, state.master_arc
     m_idx, o, new = np.flatnonzero(moved), old[moved], seg[moved]
-    delta = arc[o] + state.stick_xi[j][m_idx] * lengths[o] - arc[new]
+    delta = arc[o] + old_xi[m_idx] * lengths[o] - arc[new]
+    if surface.one_open_chain:              # nothing wraps round, and no pair changes chain
+        stick[m_idx] = delta / lengths[new]
+        return stick
     chain = surface.chain[new]
     perimeter = np.bincount(surface.chain, lengths, surface.n_chains)[chain]
     wrapped = (delta + 0.5 * perimeter) % perimeter - 0.5 * perimeter

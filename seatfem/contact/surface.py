@@ -46,6 +46,8 @@ class MasterSurface:
         Segments sorted chain by chain, each chain in its order; ``order[start[c]:start[c+1]]``.
     closed : (n_chains,) bool
         Whether each chain is a closed loop.
+    one_open_chain : bool
+        Whether the surface is a single open chain (a body's side set, say).
     """
 
     def __init__(self, edges, name: str = "master surface", *, closed: bool = False):
@@ -72,6 +74,7 @@ class MasterSurface:
         self._rank = np.empty(m, dtype=np.int64)
         self._rank[self.order] = np.arange(m)
         self._one_ordered_chain = self.n_chains == 1 and bool(np.all(self.order == np.arange(m)))
+        self.one_open_chain = self.n_chains == 1 and not bool(self.closed[0])
 
     @property
     def n_chains(self) -> int:
