@@ -17,13 +17,14 @@ forces in one pass instead of two), and the energies to the rounding of their su
 joining pays, and when it does not: :mod:`.joined_bodies`.
 
 Each section keeps its own :class:`~seatfem.model.body_state.BodyState`: the material's state,
-and views of the path's per-element arrays (volumetric rate, wave speed, element length).
+and views of the path's per-element arrays (volumetric rate, wave speed, element length; the
+bulk viscosity's scales are kept and refreshed by :mod:`.viscosity_scales`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, NamedTuple, Sequence
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -38,7 +39,7 @@ from seatfem.model.element_kernels import (component_major, corner_areas, elemen
 from seatfem.model.hourglass import HourglassControl
 from seatfem.model.kinematics import check_orientation
 from seatfem.model.scatter import Scatter
-from seatfem.model.time_step import element_lengths
+from seatfem.model.viscosity_scales import ViscosityScales
 
 
 @dataclass(frozen=True)
@@ -65,17 +66,6 @@ class Section:
         return self.elements.stop - self.elements.start
 
 
-class _ScalesInUse(NamedTuple):
-    """The bulk viscosity's scales a path used last: each section's ``(c_d, L_e)`` (the arrays
-    its state keeps), the joined ``c_d (n_qp, n_el)`` and ``L_e (n_el,)``, and their two
-    coefficients (kept while the states keep those scales)."""
-
-    per_section: tuple
-    wave: np.ndarray
-    length: np.ndarray
-    coefficients: tuple
-
-
 class ForcePath:
     """Internal forces of a block of cells of one element type, by sections of one material.
 
@@ -92,6 +82,10 @@ class ForcePath:
     bulk_viscosity : BulkViscosity or None
     n_points : int, number of mesh points
     dtype : floating-point type of the path (see "Precision" in :mod:`.body`)
+
+    Attributes
+    ----------
+    corner_watch : CornerWatch, when a quadrilateral block's corners are checked in full
     """
 
     def __init__(self, element, sections: Sequence[Section], cells, reference, gradients,
@@ -114,8 +108,10 @@ class ForcePath:
         self._F_buffer = plane_strain_identity(n_qp, self.n_elements, dtype)  # element-major F
         self._force_buffer = np.empty((2, n_en, self.n_elements), dtype=dtype)
         self._zero_rate = np.zeros(self.n_elements, dtype=dtype)
-        self._scales_in_use: _ScalesInUse | None = None
-        self._corners = CornerWatch()                 # when the corner areas need a new look
+        self._viscosity_scales = None if bulk_viscosity is None else ViscosityScales(
+            bulk_viscosity, self.sections, self._share, element.time_step_formula,
+            self.reference_t, areas, self._volumes_t.shape, dtype)
+        self.corner_watch = CornerWatch()             # when the corners need a new look
         self.scatter = Scatter(cells, n_points, dtype)
 
     @classmethod
@@ -154,14 +150,14 @@ class ForcePath:
         J = F2[0, 0] * F2[1, 1] - F2[0, 1] * F2[1, 0]
         if self.element.cell_type != "quad4":
             self._check_positive(J, "det F")
-        elif self._corners.may_have_turned(u):      # positive corners: det J > 0 inside a quad
+        elif self.corner_watch.may_have_turned(u):      # positive corners: det J > 0 inside a quad
             x_t = self.reference_t + u_t
             corner = corner_areas(x_t)
             smallest = corner.min()
             if not smallest > 0.0:                      # (NaN too) name what failed
                 self._check_positive(J, "det F")
                 self._check_positive(corner, "corner area")
-            self._corners.record(u, smallest, longest_edge(x_t))
+            self.corner_watch.record(u, smallest, longest_edge(x_t))
         return u_t, element_major(F2, out=self._F_buffer), F2, J
 
     def _check_positive(self, values: np.ndarray, what: str) -> None:
@@ -226,7 +222,7 @@ class ForcePath:
         """Component-major element forces ``(2, n_en, n_el)`` (a work array of the path),
         optional damping matrices ``(n_el, 2 n_en, 2 n_en)`` and a trial state per section,
         from the sections' stresses ``P (n_k, n_qp, 3, 3)``; ``moduli``: the sections'
-        dilatational moduli at F, when the caller has them (see :meth:`_scales`)."""
+        dilatational moduli at F, when the caller has them (see :mod:`.viscosity_scales`)."""
         stress_volume = self._stress_buffer                              # dV P (2, 2, q, e)
         for section, P in zip(self.sections, stresses):
             weighted_stress(P, self._share(self._volumes_t, section, 1),
@@ -248,56 +244,6 @@ class ForcePath:
                        in zip(self.sections, material_states, energy_hg, power_hg, power_bv, scales))
         return fe, C, trials
 
-    def _scales(self, u_t, F, material_states, states, moduli):
-        """Joined ``c_d (n_qp, n_el)`` and ``L_e (n_el,)`` for the bulk viscosity, their
-        coefficients, and each section's ``(c_d, L_e, age)``: the states', or freshly evaluated
-        every ``wave_speed_interval`` calls (from ``moduli``, the sections' dilatational moduli
-        ``(n_k, n_qp)`` at F, when the caller has them)."""
-        first = states[0]
-        if not self.bulk_viscosity.scales_due(first.wave_speed, first.wave_speed_age):
-            kept = tuple((s.wave_speed, s.element_length) for s in states)
-            used = self._scales_in_use
-            if used is None or any(w is not uw or L is not uL for (w, L), (uw, uL)
-                                   in zip(kept, used.per_section)):
-                wave = kept[0][0] if len(kept) == 1 else np.concatenate([w for w, _ in kept], axis=1)
-                length = kept[0][1] if len(kept) == 1 else np.concatenate([L for _, L in kept])
-                used = self._use_scales(kept, wave, length)
-            age = first.wave_speed_age + 1
-            return used.wave, used.length, used.coefficients, [(w, L, age) for w, L in kept]
-        wave = np.empty(self._volumes_t.shape, dtype=self.dtype)
-        for k, s in enumerate(self.sections):
-            modulus = (s.material.dilatational_modulus(self._share(F, s), material_states[k])
-                       if moduli is None else moduli[k])
-            share = self._share(wave, s, 1)
-            np.divide(modulus.T, s.density, out=share)
-            np.sqrt(share, out=share)
-        length = element_lengths(self.element.time_step_formula, self.reference_t + u_t,
-                                 self.areas)
-        shares = tuple((self._share(wave, s, 1), self._share(length, s)) for s in self.sections)
-        used = self._use_scales(shares, wave, length)
-        return wave, length, used.coefficients, [(w, L, 0) for w, L in shares]
-
-    def _use_scales(self, per_section, wave, length) -> _ScalesInUse:
-        """Keep ``wave`` and ``length`` (joined) and their coefficients as the scales in use."""
-        self._scales_in_use = _ScalesInUse(per_section, wave, length,
-                                           self._coefficients(wave, length))
-        return self._scales_in_use
-
-    def _coefficients(self, wave: np.ndarray, length: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`~seatfem.model.bulk_viscosity.BulkViscosity.coefficients` of each section
-        (its own ρ, a float: so that a float32 path rounds as a body's own path does), joined:
-        ``(n_qp, n_el)`` and ``(n_el,)``."""
-        bv = self.bulk_viscosity
-        if len(self.sections) == 1:
-            return bv.coefficients(self.sections[0].density, wave, length)
-        joined = np.empty_like(wave), np.empty_like(length)
-        for s in self.sections:
-            linear, quadratic = bv.coefficients(s.density, self._share(wave, s, 1),
-                                                self._share(length, s))
-            self._share(joined[0], s, 1)[...] = linear
-            self._share(joined[1], s)[...] = quadratic
-        return joined
-
     def _bulk_viscous(self, stress_volume, u_t, v_t, F, F2, J, material_states, states,
                       with_damping, moduli=None):
         """Add the bulk-viscous ``dV · P = dV · p cof F`` into ``stress_volume (2, 2, n_qp,
@@ -306,7 +252,8 @@ class ForcePath:
         with their age (formulas in :mod:`.bulk_viscosity_kernels`)."""
         Fd = nodal_gradient(self._gradients_t, v_t, out=self._rate_buffer)   # Ḟ (2, 2, q, e)
         rate = volumetric_rate(Fd, F2, J)                                  # (n_qp, n_el)
-        wave, length, coefficients, scales = self._scales(u_t, F, material_states, states, moduli)
+        wave, length, coefficients, scales = self._viscosity_scales.evaluate(
+            u_t, F, material_states, states, moduli)
         bv = self.bulk_viscosity
         pdV = bv.pressure_from(rate, *coefficients)
         pdV *= self._volumes_t
