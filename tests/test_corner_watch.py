@@ -20,34 +20,23 @@ def smallest_corner(mesh, body, u):
     return float(corner_areas(x_t).min())
 
 
-def counting(body):
-    """Count the body's full corner checks (calls of its watch's ``record``)."""
-    watch, record, count = body.force_path._corners, body.force_path._corners.record, [0]
-
-    def counted(*args):
-        count[0] += 1
-        record(*args)
-    watch.record = counted
-    return count
-
-
 def test_the_check_is_skipped_for_small_moves_and_the_skip_is_safe():
     """Random small increments of a wobbling block: the watch skips most calls, and at every
     skipped call the corners really are positive (at least the half of the last checked
     smallest area that the bound keeps)."""
     mesh = rectangle(0.1, 0.05, 6, 3)
     body = Body(mesh, "block", Quad4R(), saf6060_foam())
-    full = counting(body)
+    watch = body.force_path.corner_watch
     rng = np.random.default_rng(3)
     u = np.zeros((mesh.n_points, 2))
     skipped = 0
     for _ in range(300):
         u += 2e-6 * rng.standard_normal(u.shape)
-        before = full[0]
+        before = watch.full_checks
         body.internal_force(u, None, 1e-5, body.initial_state())
-        if full[0] == before:
+        if watch.full_checks == before:
             skipped += 1
-            assert smallest_corner(mesh, body, u) >= 0.5 * body.force_path._corners._checked.smallest
+            assert smallest_corner(mesh, body, u) >= 0.5 * watch._checked.smallest
     assert skipped > 250
 
 
@@ -56,7 +45,7 @@ def test_an_inversion_stops_the_call_that_makes_it():
     corner area first stops being positive, although most calls before it skip the check."""
     mesh = rectangle(0.1, 0.1, 2, 2)
     body = Body(mesh, "block", Quad4R(), saf6060_foam())
-    full = counting(body)
+    watch = body.force_path.corner_watch
     centre = int(np.argmin(np.linalg.norm(mesh.points - (0.05, 0.05), axis=1)))
     u = np.zeros((mesh.n_points, 2))
     for step in range(1, 10_000):
@@ -69,7 +58,7 @@ def test_an_inversion_stops_the_call_that_makes_it():
     else:
         pytest.fail("the element never inverted")
     assert u[centre, 1] == pytest.approx(-0.05, abs=1e-4)           # it reaches the bottom row
-    assert full[0] < step / 2
+    assert watch.full_checks < step / 2
 
 
 def test_the_bound_asks_again_once_a_move_could_close_the_smallest_corner():

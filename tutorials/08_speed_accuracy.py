@@ -234,6 +234,40 @@ assert same        # the layout changes where the numbers live, never what they 
 # instead of a zeroed one, the explicit increment at 10k elements took 0.94× as long, at 50k
 # 0.99× (`bench/explicit_ab.py`, three alternating rounds).
 #
+# Work that a bound proves unneeded can be skipped with the same guarantee. A quadrilateral
+# that turns inside out shows it first at a corner: its $\det J$ is linear in $\xi$ and $\eta$,
+# so four positive corner areas $C_a = e_{a-1} \times e_a$ make it positive everywhere. Checking
+# them is a dozen passes over every element's four nodes, on every force call. But if no node
+# has moved more than $\delta$ since a full check that found every corner at least $C_{min}$
+# and no edge longer than $L$, each edge has changed by at most $2\delta$, and
+#
+# $$C_a' \ge C_a - 4\delta\,(L + \delta),$$
+#
+# so while $4\delta(L + \delta) < C_{min}/2$ no corner can have reached zero
+# (`seatfem.model.corner_watch`). Measuring $\delta$ takes three passes over the nodal
+# displacements; the corners are computed only when the bound no longer holds, and an element
+# that does invert still stops the very call that inverts it (a NaN fails the bound and reaches
+# the full check too). The cell below counts the full checks of the settled foam seat over a
+# few hundred increments.
+
+# +
+seat_model, seat_start = rows[foam, SIZES[0]]["seat"].model, rows[foam, SIZES[0]]["state"].solution
+watches = [group.path.corner_watch for group in seat_model.force_groups]
+checks_before = sum(w.full_checks for w in watches)
+step = 0.9 * seat_model.stable_time_step(seat_start.q, seat_start.system_state)
+seat_end = CentralDifference().advance(seat_model, seat_start, seat_start.time + 300 * step)
+calls = (seat_end.increment - seat_start.increment) * len(watches)
+full = sum(w.full_checks for w in watches) - checks_before
+print(f"{calls} force calls of the seat's {len(watches)} force path(s): the corners were computed "
+      f"in full {full} times ({full / calls:.0%})")
+assert full < calls      # the bound lets most calls through (and never an inverted corner)
+# -
+
+# At rest after the settle the nodes hardly move, and hardly any call needs the full check. On
+# the 10k-element throughput model of `bench/explicit_throughput.py`, still ringing after its
+# impact on the cushion, 56 of 814 calls computed the corners, and an increment took 0.98× as
+# long as with the old check on every call (alternating in one process).
+#
 # A third choice trades a little accuracy, and is therefore an option, not a default: the number
 # type. `Body(..., dtype=np.float32)` runs the force path in single precision (tutorial 3,
 # section 6). On the throughput model an increment then took 0.6-0.8× as long at 10k elements

@@ -30,8 +30,8 @@ watch; only whether the corners are computed does.
 >>> watch.may_have_turned(u)                       # nothing checked yet
 True
 >>> watch.record(u, smallest=1e-4, longest=0.01)
->>> watch.may_have_turned(u + 1e-5), watch.may_have_turned(u + 1e-3)
-(False, True)
+>>> watch.may_have_turned(u + 1e-5), watch.may_have_turned(u + 1e-3), watch.full_checks
+(False, True, 1)
 """
 
 from __future__ import annotations
@@ -52,10 +52,17 @@ class _Checked(NamedTuple):
 
 
 class CornerWatch:
-    """The last full corner check of a block, and the bound that tells when to check again."""
+    """The last full corner check of a block, and the bound that tells when to check again.
+
+    Attributes
+    ----------
+    full_checks : int
+        How many full checks it has recorded (the calls that computed every corner).
+    """
 
     def __init__(self):
         self._checked: _Checked | None = None
+        self.full_checks = 0
 
     def may_have_turned(self, u: np.ndarray) -> bool:
         """Whether some corner area may have reached zero at the nodal displacements ``u``
@@ -72,6 +79,7 @@ class CornerWatch:
         least ``smallest`` (m², > 0) and no edge longer than ``longest`` (m)."""
         self._checked = _Checked(np.array(u, dtype=np.float64).reshape(-1), float(smallest),
                                  float(longest))
+        self.full_checks += 1
 
 
 def longest_edge(x_t: np.ndarray) -> float:
