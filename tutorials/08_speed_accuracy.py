@@ -265,8 +265,9 @@ assert full < calls      # the bound lets most calls through (and never an inver
 
 # At rest after the settle the nodes hardly move, and hardly any call needs the full check. On
 # the 10k-element throughput model of `bench/explicit_throughput.py`, still ringing after its
-# impact on the cushion, 56 of 814 calls computed the corners, and an increment took 0.98× as
-# long as with the old check on every call (alternating in one process).
+# impact on the cushion, 56 of 814 calls computed the corners, and an increment took 0.96-0.98×
+# as long as with the old check on every call (two runs, alternating in one process; at 50k
+# elements 0.975×).
 #
 # A third choice trades a little accuracy, and is therefore an option, not a default: the number
 # type. `Body(..., dtype=np.float32)` runs the force path in single precision (tutorial 3,
