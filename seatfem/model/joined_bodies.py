@@ -6,14 +6,30 @@ bulk viscosity: :func:`joinable`) and calls each group once per explicit force e
 The tangent (implicit integrators) still runs body by body. A body alone in its group uses its
 own path, so a model of one body, or of bodies that cannot share, runs as before.
 
-Joining saves the fixed cost of every numpy call of one path (a few hundred µs an increment),
-but a joined path's arrays are larger, and between its stages (F, the material, the forces)
-they fall out of the cache that one body's arrays stay in. On the explicit throughput model
-(muscle on cushion, two Quad4R bodies; ``bench/explicit_ab.py``, six alternating rounds) an
-increment took 0.91× as long joined at 2,000 elements, 0.93× at 4,000, 0.95× at 6,000, 0.99×
-at 8,000 and 1.03× at 10,000. So bodies are joined only while the joined path has at most
-:data:`JOIN_LIMIT` elements: the small models of classrooms and of the paper's scene gain,
-large ones run as before.
+Joining saves the fixed cost of every numpy call of one path (on two bodies of 100 elements
+each an increment took 1.08 ms joined against 1.23 ms alone), but a joined path's arrays are
+larger, and between its stages (F, the material, the forces) they can fall out of a cache that
+one body's arrays stay in. On the explicit throughput model (muscle on cushion, two Quad4R
+bodies; the same model built joined and unjoined in one process, 60-increment runs alternating,
+process CPU time; the trajectories are bit-identical) a joined increment took, as the median of
+the runs' ratios:
+
+=========  ==================================  ======================
+elements   joined / alone (each run's median)  rounds
+=========  ==================================  ======================
+10k        0.913, 0.950, 0.941                 24, 20, 24
+15k        0.959                               20
+20k        0.970, 0.982, 0.988                 16, 20, 24
+30k        0.966                               20
+50k        0.977, 0.957                        10, 16
+70k        0.980                               10
+100k       1.030, 1.012                        10, 12
+=========  ==================================  ======================
+
+(2026-12-25, 2-core AMD EPYC; single ratios vary by ±10 % on this machine, the medians by a
+few percent). So bodies are joined while the joined path has at most :data:`JOIN_LIMIT`
+elements, between the last size measured faster (70k) and the first measured slower (100k).
+At 100k and beyond, bodies run one by one as before.
 
 >>> import numpy as np
 >>> from seatfem.elements import Quad4R, Tri3
@@ -36,7 +52,7 @@ from seatfem.model.body_state import BodyState
 from seatfem.model.force_path import ForcePath
 
 #: most elements a joined force path may have (see the module docstring)
-JOIN_LIMIT = 6000
+JOIN_LIMIT = 80_000
 
 
 def joinable(a: ForcePath | None, b: ForcePath | None) -> bool:
