@@ -269,6 +269,17 @@ assert full < calls      # the bound lets most calls through (and never an inver
 # as long as with the old check on every call (two runs, alternating in one process; at 50k
 # elements 0.975×).
 #
+# The fixed cost of a numpy call also decides how bodies are run. The muscle and the cushion
+# are both one-point quadrilaterals with the same bulk viscosity, so the model runs them as one
+# force path (`seatfem.model.joined_bodies`): one gather, one F, one set of element forces and
+# one sum over all their elements, and only the material is called per body, on its share of
+# F. Every value is elementwise, so each body's forces are bit for bit the ones its own path
+# gives. On two bodies of 100 elements each an increment took 1.08 ms joined against 1.23 ms
+# apart; on the 10k-element throughput model 0.91-0.95× as long (three runs alternating in one
+# process), and up to 70k elements still 0.96-0.99×. At 100k the larger arrays fall out of
+# the cache between the stages and the joined path lost (1.01-1.03×), so bodies are joined up
+# to 80,000 elements.
+#
 # A third choice trades a little accuracy, and is therefore an option, not a default: the number
 # type. `Body(..., dtype=np.float32)` runs the force path in single precision (tutorial 3,
 # section 6). On the throughput model an increment then took 0.6-0.8× as long at 10k elements
