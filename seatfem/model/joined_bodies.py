@@ -29,8 +29,8 @@ elements   joined / alone (each run's median)  rounds
 (2026-12-25, 2-core AMD EPYC; single ratios vary by ±10 % on this machine, the medians by a
 few percent). So bodies are joined while the joined path has at most :data:`JOIN_LIMIT`
 elements, between the last size measured faster (70k) and the first measured slower (100k);
-larger models run their bodies one by one. (Measured on the code of 2026-12-22, whose
-path made more passes per call, the crossover lay near 8,000 elements.)
+larger models run their bodies one by one. (On the code of 2026-12-22, six alternating rounds
+of ``bench/explicit_ab.py`` had put the crossover near 8,000 elements.)
 
 >>> import numpy as np
 >>> from seatfem.elements import Quad4R, Tri3
