@@ -10,14 +10,14 @@ from seatfem.materials import saf6060_foam
 from seatfem.mesh import rectangle
 from seatfem.model.body import Body
 from seatfem.model.corner_watch import CornerWatch
-from seatfem.model.element_kernels import corner_areas
+from seatfem.model.element_kernels import corner_areas, polygon_edges
 
 
 def smallest_corner(mesh, body, u):
     """The smallest corner area of the body at ``u``, computed directly."""
     x = mesh.points + u
     x_t = np.moveaxis(x[body.cells], (0, 1, 2), (2, 1, 0))          # (2, 4, n_el)
-    return float(corner_areas(x_t).min())
+    return float(corner_areas(polygon_edges(x_t)).min())
 
 
 def test_the_check_is_skipped_for_small_moves_and_the_skip_is_safe():

@@ -82,11 +82,11 @@ class CornerWatch:
         self.full_checks += 1
 
 
-def longest_edge(x_t: np.ndarray) -> float:
-    """Length of the longest edge ``x_(a+1) − x_a`` (m) of the polygons ``x_t (2, n_c, n_el)``.
+def longest_edge(edges: np.ndarray) -> float:
+    """Length of the longest of the edges ``(2, n_c, n_el)`` (m), e.g. the
+    :func:`~seatfem.model.element_kernels.polygon_edges` of the cells.
 
-    >>> float(longest_edge(np.array([[[0.0], [2.0], [2.0], [0.0]], [[0.0], [0.0], [1.0], [1.0]]])))
+    >>> float(longest_edge(np.array([[[2.0], [0.0]], [[0.0], [1.0]]])))   # edges (2, 0), (0, 1)
     2.0
     """
-    edges = np.roll(x_t, -1, axis=1) - x_t
     return math.sqrt(float(np.einsum("iae,iae->ae", edges, edges).max()))

@@ -97,17 +97,26 @@ def nodal_forces(stress_volume: np.ndarray, gradients_t: np.ndarray,
     return np.einsum("iJqe,Jqae->iae", stress_volume, gradients_t, out=out)
 
 
-def corner_areas(x_t: np.ndarray) -> np.ndarray:
-    """``(x_(a+1) − x_a) × (x_(a−1) − x_a) = e_(a−1) × e_a`` at the 4 corners of quadrilaterals
-    ``x_t (2, 4, n_el)``, with the edges ``e_a = x_(a+1) − x_a``: ``(4, n_el)``, all positive
-    for a convex counter-clockwise cell."""
-    X, Y = x_t
-    ex, ey = np.empty_like(X), np.empty_like(Y)                   # edges (4, n_el)
-    np.subtract(X[1:], X[:-1], out=ex[:-1])
-    np.subtract(X[0], X[-1], out=ex[-1])
-    np.subtract(Y[1:], Y[:-1], out=ey[:-1])
-    np.subtract(Y[0], Y[-1], out=ey[-1])
-    out = np.empty_like(X)
+def polygon_edges(x_t: np.ndarray) -> np.ndarray:
+    """Edges ``e_a = x_(a+1) − x_a`` (the last one back to the first corner) of polygons
+    ``x_t (2, n_c, n_el)``: ``(2, n_c, n_el)``, two subtractions."""
+    edges = np.empty_like(x_t)
+    np.subtract(x_t[:, 1:], x_t[:, :-1], out=edges[:, :-1])
+    np.subtract(x_t[:, 0], x_t[:, -1], out=edges[:, -1])
+    return edges
+
+
+def corner_areas(edges: np.ndarray) -> np.ndarray:
+    """``(x_(a+1) − x_a) × (x_(a−1) − x_a) = e_(a−1) × e_a`` at the corners of quadrilaterals
+    whose :func:`polygon_edges` are ``edges (2, 4, n_el)``: ``(4, n_el)``, all positive for a
+    convex counter-clockwise cell.
+
+    >>> X = np.array([[[0.0], [2.0], [2.0], [0.0]], [[0.0], [0.0], [1.0], [1.0]]])   # 2 × 1
+    >>> corner_areas(polygon_edges(X))[:, 0].tolist()
+    [2.0, 2.0, 2.0, 2.0]
+    """
+    ex, ey = edges
+    out = np.empty_like(ex)
     np.multiply(ex[-1], ey[0], out=out[0])
     out[0] -= ey[-1] * ex[0]
     np.multiply(ex[:-1], ey[1:], out=out[1:])

@@ -35,7 +35,7 @@ from seatfem.model.bulk_viscosity_kernels import (add_pressure_stress, damping_m
 from seatfem.model.corner_watch import CornerWatch, longest_edge
 from seatfem.model.element_kernels import (component_major, corner_areas, element_major, gather,
                                            gather_index, nodal_forces, nodal_gradient,
-                                           plane_strain_identity, weighted_stress)
+                                           plane_strain_identity, polygon_edges, weighted_stress)
 from seatfem.model.hourglass import HourglassControl
 from seatfem.model.kinematics import check_orientation
 from seatfem.model.scatter import Scatter
@@ -151,13 +151,13 @@ class ForcePath:
         if self.element.cell_type != "quad4":
             self._check_positive(J, "det F")
         elif self.corner_watch.may_have_turned(u):      # positive corners: det J > 0 inside a quad
-            x_t = self.reference_t + u_t
-            corner = corner_areas(x_t)
+            edges = polygon_edges(self.reference_t + u_t)
+            corner = corner_areas(edges)
             smallest = corner.min()
             if not smallest > 0.0:                      # (NaN too) name what failed
                 self._check_positive(J, "det F")
                 self._check_positive(corner, "corner area")
-            self.corner_watch.record(u, smallest, longest_edge(x_t))
+            self.corner_watch.record(u, smallest, longest_edge(edges))
         return u_t, element_major(F2, out=self._F_buffer), F2, J
 
     def _check_positive(self, values: np.ndarray, what: str) -> None:
